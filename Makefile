@@ -1,0 +1,48 @@
+# The course kit's commands.  Every target first makes sure .venv/ exists and
+# matches environment.txt (it is rebuilt when environment.txt or
+# pyproject.toml is newer than the last install).
+#
+#   make demo      the main job: build the student release, grade the sample submissions
+#   make test      the whole test suite
+#   make lab       JupyterLab on notebooks/
+#   make bench     the benchmarks (ratios against baselines measured in the same run)
+#   make release   regenerate notebooks/ from solutions/ with nbgrader
+
+PYTHON ?= python3
+VENV := .venv
+BIN := $(abspath $(VENV))/bin
+STAMP := $(VENV)/.installed
+
+# nbgrader runs `alembic` as a subprocess: the venv's bin/ must be on PATH.
+export PATH := $(BIN):$(PATH)
+# No output files from Python in the source tree, no interactive backend.
+export PYTHONDONTWRITEBYTECODE := 1
+export MPLBACKEND := Agg
+
+.PHONY: demo test lab bench release setup clean
+
+setup: $(STAMP)
+
+$(STAMP): environment.txt pyproject.toml
+	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "Python 3.11+ is needed, found " + sys.version)'
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r environment.txt
+	@touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/python -m rigidbody
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+lab: $(STAMP)
+	$(BIN)/jupyter lab --notebook-dir=notebooks
+
+bench: $(STAMP)
+	$(BIN)/python bench/run.py
+
+release: $(STAMP)
+	@echo "no solutions/ yet"
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis

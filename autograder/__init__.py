@@ -1,0 +1,1 @@
+"""autograder: grading cases, checks, rubric and the isolated grader of the course kit."""

@@ -1,0 +1,53 @@
+"""rigidbody: the reference library of the course kit on SO(3) and SE(3).
+
+The functions of the lecture "Matrix Logarithm of Rotations and Homogeneous
+Transformation Matrices", batched (leading dimensions broadcast) and accurate
+to a few units of float64 epsilon:
+
+* :mod:`rigidbody.so3` -- ``skew``, ``unskew``, ``rodrigues``, ``exp3``,
+  ``axis_angle``, ``log3``, ``exponential_coordinates``, ``is_rotation``;
+* :mod:`rigidbody.se3` -- ``rp_to_trans``, ``trans_to_rp``, ``trans_inv``,
+  ``to_homogeneous``, ``from_homogeneous``, ``transform_point``,
+  ``displace_fixed``, ``displace_body``, ``Rot``, ``Trans``, ``is_transform``;
+* :mod:`rigidbody.sampling` -- random and named edge-case rotations (import it);
+* :mod:`rigidbody.plotting` -- matplotlib figures (import it; it uses none of
+  the above);
+* :mod:`rigidbody.numerics` -- every numerical threshold, in one place.
+"""
+
+from .se3 import (
+    Rot,
+    Trans,
+    displace_body,
+    displace_fixed,
+    from_homogeneous,
+    is_transform,
+    rp_to_trans,
+    to_homogeneous,
+    trans_inv,
+    trans_to_rp,
+    transform_point,
+)
+from .so3 import axis_angle, exp3, exponential_coordinates, is_rotation, log3, rodrigues, skew, unskew
+
+__all__ = [
+    "skew",
+    "unskew",
+    "rodrigues",
+    "exp3",
+    "axis_angle",
+    "log3",
+    "exponential_coordinates",
+    "is_rotation",
+    "rp_to_trans",
+    "trans_to_rp",
+    "trans_inv",
+    "to_homogeneous",
+    "from_homogeneous",
+    "transform_point",
+    "displace_fixed",
+    "displace_body",
+    "Rot",
+    "Trans",
+    "is_transform",
+]

@@ -1,0 +1,102 @@
+"""Input conversion and validation shared by the reference functions.
+
+Every public function converts its inputs with :func:`as_float_array`, so that
+lists, tuples, integer and float input all work, a wrong shape is reported with
+the expected and the actual shape, and non-finite input is refused with the
+index of the first bad entry.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+
+def as_float_array(
+    value: object, name: str, trailing: Sequence[int], check_finite: bool = True
+) -> np.ndarray:
+    """Return ``value`` as a float64 array of shape ``(..., *trailing)``.
+
+    The result may share memory with ``value``; callers never write to it.
+    ``check_finite=False`` is for callers whose own validity test already
+    fails on NaN and infinity (and then calls :func:`require_finite`).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not an array of real numbers.
+    ValueError
+        If its trailing shape is not ``trailing``, or it holds NaN or infinity.
+    """
+    array = _as_real(value, name)
+    shape = array.shape
+    k = len(trailing)
+    if len(shape) < k or tuple(shape[len(shape) - k :]) != tuple(trailing):
+        expected = "(..., " + ", ".join(str(n) for n in trailing) + ")"
+        raise ValueError(f"Expected `{name}` to have shape {expected}, got {shape}.")
+    if check_finite:
+        require_finite(array, name)
+    return array
+
+
+def as_float_scalars(value: object, name: str) -> np.ndarray:
+    """Return ``value`` (a number or an array of numbers) as a finite float64 array."""
+    array = _as_real(value, name)
+    require_finite(array, name)
+    return array
+
+
+def _as_real(value: object, name: str) -> np.ndarray:
+    if isinstance(value, np.ndarray) and value.dtype == np.float64:
+        return value
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as error:  # ragged nested lists, for example
+        raise TypeError(f"Expected `{name}` to be an array of real numbers: {error}") from None
+    if array.dtype.kind not in "biuf":
+        raise TypeError(f"Expected `{name}` to be an array of real numbers, got dtype {array.dtype}.")
+    return array.astype(np.float64, copy=False)
+
+
+def require_finite(
+    array: np.ndarray, name: str, lead: tuple[int, ...] | None = None, offset: int = 0
+) -> None:
+    """Raise ``ValueError`` naming the first NaN or infinity of ``array``.
+
+    With ``lead``, ``array`` is a block of items (first axis) of a stack whose
+    leading shape is ``lead``, starting at item ``offset``; the message names
+    the item by its index in ``lead``.
+    """
+    finite = np.isfinite(array)
+    if finite.all():
+        return
+    bad = tuple(int(i) for i in np.argwhere(~finite)[0])
+    value = array[bad]
+    if lead is not None:  # bad = (item in the block, entry...): name the item in `lead`
+        item = np.unravel_index(offset + bad[0], lead) if lead else ()
+        bad = tuple(int(i) for i in item) + bad[1:]
+    raise ValueError(f"Expected `{name}` to be finite, got {value} at index {bad}.")
+
+
+def raise_at_first(
+    bad: np.ndarray,
+    lead: tuple[int, ...],
+    offset: int,
+    message: Callable[[int], str],
+) -> None:
+    """Raise ``ValueError(message(k))`` for the first item ``k`` where ``bad`` holds.
+
+    ``bad`` is flat over a block of items starting at ``offset`` of a stack
+    whose leading shape is ``lead``; the message ends with the item's index
+    in ``lead`` (nothing for a single item).
+    """
+    bad = np.asarray(bad).reshape(-1)
+    if not bad.any():
+        return
+    k = int(np.argmax(bad))
+    where = ""
+    if lead:
+        index = tuple(int(i) for i in np.unravel_index(offset + k, lead))
+        where = f" at index {index}"
+    raise ValueError(message(k) + where + ".")

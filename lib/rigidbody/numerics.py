@@ -1,0 +1,47 @@
+"""Every numerical threshold of the reference library, in one visible place.
+
+The algorithms in :mod:`rigidbody.so3` and :mod:`rigidbody.se3` are exact
+formulas with a few *named* branches; the constants that choose a branch or
+judge an input live here, with the reason for each value beside it.  Grading
+tolerances are a different thing and live in the rubric
+(``autograder/rubric.toml``), not here.
+"""
+
+from __future__ import annotations
+
+import math
+
+#: float64 machine epsilon, the unit every accuracy claim of the library uses.
+EPS: float = 2.0**-52
+
+#: ``log3`` takes the axis from the antisymmetric part ``(R - R^T) / 2 =
+#: sin(theta) [omega_hat]`` while ``cos(theta) >= LOG3_SYMMETRIC_BRANCH_COS``,
+#: and from the symmetric part ``(R + R^T) / 2 - cos(theta) I =
+#: (1 - cos(theta)) omega_hat omega_hat^T`` below it.  Dividing by
+#: ``sin(theta)`` amplifies rounding by ``1 / sin(theta)``, which is unbounded
+#: at pi; the symmetric part divides by nothing smaller than ``1 - cos(theta)
+#: >= 1.5`` there.  Measured against the 50-digit oracle, any value in
+#: [-0.8, 0] gives the same worst case on 2000 Haar-random rotations (3.6 eps);
+#: -0.5 (theta = 2 pi / 3) gives the smallest mean error.
+LOG3_SYMMETRIC_BRANCH_COS: float = -0.5
+
+#: ``log3`` and ``axis_angle`` accept a matrix as a rotation when
+#: ``max|R^T R - I| <= ROTATION_TOL`` and ``det R > 0``.  Loose enough for a
+#: rotation that went through a few float operations or was typed with eight
+#: digits, tight enough to reject a scaled or reflected matrix.
+ROTATION_TOL: float = 1e-6
+
+#: ``exp3`` and ``unskew`` accept ``W`` as skew-symmetric when
+#: ``max|W + W^T| <= SKEW_TOL * max(1, max|W|)``.
+SKEW_TOL: float = 1e-9
+
+#: ``rodrigues`` accepts ``omega_hat`` as a unit vector when
+#: ``| ||omega_hat|| - 1 | <= UNIT_TOL``.
+UNIT_TOL: float = 1e-6
+
+#: ``trans_to_rp`` and ``trans_inv`` require the bottom row of ``T`` to be
+#: ``[0, 0, 0, 1]`` within this absolute tolerance.
+BOTTOM_ROW_TOL: float = 1e-9
+
+#: The slides' angles, as floats: ``pi`` rounds to ``fl(pi) = pi - 1.22e-16``.
+PI: float = math.pi
