@@ -38,8 +38,12 @@ def rotation(axis, theta) -> "mp.matrix":
     """
     a = [CTX.mpf(float(v)) for v in axis]
     norm = CTX.sqrt(sum(v * v for v in a))
-    x, y, z = (v / norm for v in a)
-    theta = CTX.mpf(theta)
+    return _rot([v / norm for v in a], CTX.mpf(theta))
+
+
+def _rot(unit_axis, theta) -> "mp.matrix":
+    """Rodrigues' formula, entry by entry, at 50 digits."""
+    x, y, z = unit_axis
     c, s = CTX.cos(theta), CTX.sin(theta)
     C = 1 - c
     return CTX.matrix(
@@ -111,20 +115,7 @@ def exp(w) -> "mp.matrix":
     theta = CTX.sqrt(sum(v * v for v in w))
     if theta == 0:
         return CTX.eye(3)
-    return _rodrigues_exact(w, theta)
-
-
-def _rodrigues_exact(w, theta) -> "mp.matrix":
-    x, y, z = (v / theta for v in w)
-    c, s = CTX.cos(theta), CTX.sin(theta)
-    C = 1 - c
-    return CTX.matrix(
-        [
-            [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
-            [x * y * C + z * s, c + y * y * C, y * z * C - x * s],
-            [x * z * C - y * s, y * z * C + x * s, c + z * z * C],
-        ]
-    )
+    return _rot([v / theta for v in w], theta)
 
 
 def rodrigues_literal(omega_hat, theta) -> "mp.matrix":

@@ -1,0 +1,54 @@
+"""``python -m autograder VERB ...``: a thin command line that hands each verb to its own module.
+
+Verbs:
+  rubric        print the rubric: points and tolerance of every group
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+
+class UsageError(Exception):
+    """A mistake in how the command was called: one line to stderr, exit status 2."""
+
+
+def _rubric(args: argparse.Namespace) -> int:
+    from .cases import SPECS
+    from .rubric import load
+
+    rubric = load(args.rubric)
+    print(f"Rubric {rubric.path}: {rubric.total:g} points")
+    for spec in SPECS.values():
+        print(f"\n{spec.signature}  ({rubric.function_points(spec.name):g} points; slide '{spec.slide}')")
+        for group in spec.groups:
+            weight = rubric.weight(spec.name, group.name)
+            flags = " hidden" if group.hidden else ""
+            print(f"  {weight.points:5g}  {group.name:38s} {group.kind:10s} tolerance {weight.tolerance:g}{flags}")
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="python -m autograder", description="The course kit's grader.")
+    verbs = top.add_subparsers(dest="verb", metavar="VERB")
+    verbs.required = True
+    rubric = verbs.add_parser("rubric", help="print the rubric: points and tolerance of every group")
+    rubric.add_argument("--rubric", help="a rubric TOML file (default: the kit's own)")
+    rubric.set_defaults(run=_rubric)
+    return top
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from .rubric import RubricError
+
+    args = parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except (UsageError, RubricError) as error:
+        print(f"python -m autograder {args.verb}: {error}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # `... | head`
+        sys.stderr.close()
+        return 0

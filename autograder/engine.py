@@ -1,0 +1,186 @@
+"""Grade one function: make each group's cases, run them, judge the outcomes, score by the rubric.
+
+The engine does not know how the student's code runs.  A *runner* does: the
+in-process runner of the notebooks' cells (:mod:`autograder.inprocess`) or
+the isolated grader's sandbox (:mod:`autograder.sandbox`).  Both hand back
+:class:`~autograder.outcome.Outcome`\\ s of plain data, so the same cases,
+judges and rubric give the same score whichever ran the code.
+"""
+
+from __future__ import annotations
+
+import secrets
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from .cases import Case, Group, Spec, Verdict, group_rng
+from .outcome import Opaque, Outcome
+from .rubric import Rubric
+
+
+class Runner(Protocol):
+    """Runs the student's code on the cases of one group."""
+
+    def run(self, spec: Spec, group: Group, cases: Sequence[Case]) -> list[Outcome]:
+        """One outcome per case, in order (``"skipped"`` for cases not run)."""
+
+
+def fresh_seed() -> int:
+    """A new seed for a grading run (written into every result, so a failure can be reproduced)."""
+    return secrets.randbits(32)
+
+
+@dataclass(frozen=True)
+class Failure:
+    """The first (simplest) failing case of a group, with what is needed to explain it."""
+
+    label: str
+    args: tuple
+    expected: object
+    outcome: Outcome
+    reason: str
+    hint: str
+    raises: str = ""
+
+
+@dataclass(frozen=True)
+class GroupResult:
+    """How one group went: all its cases passed (full points) or not (zero)."""
+
+    function: str
+    group: str
+    kind: str
+    hidden: bool
+    max_points: float
+    tolerance: float
+    cases: int
+    failed: int
+    failure: Failure | None = None
+
+    @property
+    def name(self) -> str:
+        """The test name of results: ``"log3: theta = pi about x"``."""
+        return f"{self.function}: {self.group}"
+
+    @property
+    def passed(self) -> bool:
+        return self.failed == 0 and self.cases > 0
+
+    @property
+    def points(self) -> float:
+        return self.max_points if self.passed else 0.0
+
+
+@dataclass(frozen=True)
+class FunctionResult:
+    """All groups of one function, and the seed that made the random cases."""
+
+    function: str
+    seed: int
+    groups: tuple[GroupResult, ...]
+    note: str = ""
+    extra: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def score(self) -> float:
+        return sum(g.points for g in self.groups)
+
+    @property
+    def max_score(self) -> float:
+        return sum(g.max_points for g in self.groups)
+
+
+def same_plain(a, b) -> bool:
+    """Whether two plain values are identical: same types, shapes, dtypes and entries."""
+    if type(a) is not type(b):
+        return False
+    if type(a) is np.ndarray:
+        return a.shape == b.shape and a.dtype == b.dtype and bool(np.array_equal(a, b, equal_nan=True))
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(same_plain(x, y) for x, y in zip(a, b))
+    if isinstance(a, Opaque):
+        return a == b
+    return a == b or (a != a and b != b)  # NaN == NaN here
+
+
+_STATUS_REASONS = {
+    "timeout": "timed out",
+    "crashed": "the process running it crashed",
+    "missing": "is not defined",
+    "reference": "uses the reference implementation",
+    "skipped": "was not run",
+}
+
+STUB_HINT = "this is still the stub: write your code in place of `raise NotImplementedError()`"
+
+#: Hints for what the call did, when it did not return: they replace the group's hint.
+STATUS_HINTS = {
+    "timeout": "the call did not finish in time: look for a loop that never ends (a `while` whose condition "
+    "never changes) or a recursion without a base case",
+    "missing": "the function is not defined: is its cell run, and is it still called by the name of the "
+    "exercise (the stub's name)?",
+    "reference": "write the function yourself from the lecture: calling or importing the reference "
+    "library `rigidbody` scores zero for this function",
+    "crashed": "the code ended the process that ran it (os._exit, sys.exit, a crash in C code or "
+    "running out of memory): only this function lost its points",
+}
+
+
+def judge(group: Group, case: Case, outcome: Outcome, tolerance: float) -> Verdict:
+    """The verdict on one case: the group's judge for a returned value, else what the call did."""
+    if outcome.status == "returned":
+        try:
+            verdict = group.judge(case, outcome.value, tolerance)
+        except Exception as error:  # noqa: BLE001 -- a judge must never crash grading
+            verdict = Verdict(False, f"the result could not be judged ({type(error).__name__}: {error})")
+        if verdict.ok and group.checks_mutation and outcome.args_after is not None:
+            if not all(same_plain(a, b) for a, b in zip(outcome.args_after, case.args)):
+                return Verdict(False, "the call modified its input")
+        return verdict
+    if outcome.status == "raised":
+        if case.raises and case.raises in outcome.exception_types:
+            return Verdict(True)
+        if outcome.exception_types[:1] == ("NotImplementedError",):
+            return Verdict(False, f"raised {outcome.error}", STUB_HINT)
+        return Verdict(False, f"raised {outcome.error}")
+    reason = _STATUS_REASONS.get(outcome.status, outcome.status)
+    return Verdict(False, f"{reason}{': ' + outcome.error if outcome.error else ''}", STATUS_HINTS.get(outcome.status, ""))
+
+
+def grade_spec(
+    spec: Spec,
+    runner: Runner,
+    rubric: Rubric,
+    seed: int | None = None,
+    include_hidden: bool = True,
+) -> FunctionResult:
+    """Grade every group of ``spec`` (the public ones only, unless ``include_hidden``).
+
+    A group scores its rubric points when all of its cases pass.  ``seed``
+    fixes the random cases (a fresh one when None).
+    """
+    seed = fresh_seed() if seed is None else int(seed)
+    results = []
+    for group in spec.groups:
+        if group.hidden and not include_hidden:
+            continue
+        weight = rubric.weight(spec.name, group.name)
+        cases = list(group.make(group_rng(seed, spec.name, group.name)))
+        outcomes = runner.run(spec, group, cases)
+        failed, first = 0, None
+        for case, outcome in zip(cases, outcomes):
+            verdict = judge(group, case, outcome, weight.tolerance)
+            if verdict.ok:
+                continue
+            failed += 1
+            if first is None:
+                first = Failure(case.label, case.args, case.expected, outcome, verdict.reason,
+                                verdict.hint or group.hint, case.raises)
+        results.append(
+            GroupResult(spec.name, group.name, group.kind, group.hidden, weight.points, weight.tolerance,
+                        len(cases), failed, first)
+        )
+    return FunctionResult(spec.name, seed, tuple(results))

@@ -1,0 +1,111 @@
+"""Building blocks of the judges: is a result a finite float array of the right shape, how far is it.
+
+Every comparison is made here, with the grader's own numpy, on plain data
+(:mod:`autograder.outcome`): never with anything the submission could have
+replaced.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .cases import PASS, Verdict
+from .outcome import describe
+
+
+def float_array(value, shape: tuple[int, ...], what: str = "the result") -> tuple[np.ndarray | None, Verdict]:
+    """``(array, PASS)`` when ``value`` is a finite float ndarray of ``shape``, else ``(None, failure)``."""
+    if type(value) is not np.ndarray:
+        extra = ""
+        if isinstance(value, (list, tuple)):
+            extra = " (wrap it with np.array(...))"
+        return None, Verdict(False, f"{what} should be a numpy.ndarray of shape {shape}, got {describe(value)}{extra}")
+    if value.dtype.kind != "f":
+        return None, Verdict(
+            False,
+            f"{what} should be a float array, got dtype {value.dtype}",
+            "integer input must give float output: convert it first, e.g. np.asarray(x, dtype=float)",
+        )
+    if value.shape != shape:
+        return None, Verdict(False, f"{what} should have shape {shape}, got shape {value.shape}")
+    if not np.isfinite(value).all():
+        return None, Verdict(False, f"{what} holds NaN or infinity")
+    return value, PASS
+
+
+def real_number(value, what: str = "theta") -> tuple[float | None, Verdict]:
+    """A finite real number (a float, an int or a 0-d / 1-element float array)."""
+    if type(value) is np.ndarray and value.size == 1 and value.dtype.kind in "iuf":
+        value = value.reshape(()).item()
+    if type(value) in (float, int) and not isinstance(value, bool):
+        number = float(value)
+        if math.isfinite(number):
+            return number, PASS
+        return None, Verdict(False, f"{what} is {number}")
+    return None, Verdict(False, f"{what} should be a number, got {describe(value)}")
+
+
+def pair(value, what: str) -> tuple[tuple | None, Verdict]:
+    """A result that must be a pair ``(a, b)`` (a tuple or a list of two items)."""
+    if isinstance(value, (tuple, list)) and len(value) == 2:
+        return tuple(value), PASS
+    return None, Verdict(False, f"the result should be a pair {what}, got {describe(value)}")
+
+
+def distance(a, b) -> float:
+    """``max |a - b|`` over all entries."""
+    return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
+
+
+def within(a, b, tol: float, what: str = "the result", expected_name: str = "expected") -> Verdict:
+    """PASS when ``max|a - b| <= tol``."""
+    gap = distance(a, b)
+    if gap <= tol:
+        return PASS
+    return Verdict(False, f"{what} differs from {expected_name} by {gap:.3g} (tolerance {tol:g})")
+
+
+def within_relative(a, b, rtol: float, what: str = "the result") -> Verdict:
+    """PASS when ``|a - b| <= rtol |b|`` (Euclidean norms): for tiny values, where absolute error says nothing."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    scale = float(np.linalg.norm(b))
+    error = float(np.linalg.norm(a - b))
+    if error <= rtol * scale:
+        return PASS
+    relative = error / scale if scale else math.inf
+    return Verdict(False, f"{what} has relative error {relative:.3g} (tolerance {rtol:g})")
+
+
+def show(value) -> str:
+    """A value for feedback: arrays with 8 significant digits, on one or a few lines."""
+    if type(value) is np.ndarray:
+        return np.array2string(value, precision=8, separator=", ", suppress_small=False, max_line_width=100)
+    if isinstance(value, (tuple, list)):
+        inner = ", ".join(show(v) for v in value)
+        return f"({inner})" if isinstance(value, tuple) else f"[{inner}]"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def same_form(value, expected, what: str = "the result") -> Verdict:
+    """PASS when ``value`` has the form of ``expected``: float arrays of the same shapes, numbers, pairs.
+
+    For the "input not modified" groups, which judge one property only.
+    """
+    if type(expected) is np.ndarray:
+        return float_array(value, expected.shape, what)[1]
+    if isinstance(expected, tuple):
+        parts, verdict = pair(value, "of two items") if len(expected) == 2 else (value, PASS)
+        if parts is None:
+            return verdict
+        for k, (item, form) in enumerate(zip(parts, expected)):
+            verdict = same_form(item, form, f"item {k} of the result")
+            if not verdict.ok:
+                return verdict
+        return PASS
+    if isinstance(expected, float):
+        return real_number(value, what)[1]
+    return PASS

@@ -1,0 +1,106 @@
+"""The two calls the notebooks make: ``check`` (students, any time) and ``grade`` (nbgrader's grade cells).
+
+``check(name, func)`` runs the public groups of one function and shows a
+compact table -- group, pass or fail, and for a failure the simplest failing
+input, expected against returned and a hint.  It never raises, so a student
+can run it as often as they like.
+
+``grade(name, func)`` runs every group, hidden ones included, shows the same
+report and returns the points as a number: the last expression of a grade
+cell, which nbgrader reads as partial credit.  Nothing it does writes to
+stderr (nbgrader zeroes a cell for any stderr output).
+
+The seed of the random cases is fresh each call, or ``$AUTOGRADER_SEED``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping
+
+from . import feedback
+from .cases import spec as find_spec
+from .engine import FunctionResult, grade_spec
+from .inprocess import InProcessRunner
+from .rubric import RubricError, load
+
+SEED_VARIABLE = "AUTOGRADER_SEED"
+
+
+class Report:
+    """A function's result, shown as HTML in Jupyter and as text elsewhere."""
+
+    def __init__(self, result: FunctionResult, title: str = "") -> None:
+        self.result = result
+        self.title = title
+
+    def __str__(self) -> str:
+        return feedback.function_text(self.result, self.title)
+
+    __repr__ = __str__
+
+    def _repr_html_(self) -> str:
+        return feedback.function_html(self.result, self.title)
+
+
+def _show(content) -> None:
+    try:
+        from IPython import get_ipython
+        from IPython.display import display
+    except ImportError:  # plain Python
+        print(content)
+        return
+    if get_ipython() is None:
+        print(content)
+    else:
+        display(content)
+
+
+def _seed(seed: int | None) -> int | None:
+    if seed is not None:
+        return seed
+    value = os.environ.get(SEED_VARIABLE, "").strip()
+    return int(value) if value.isdigit() else None
+
+
+def _run(name: str, target, include_hidden: bool, seed: int | None) -> FunctionResult:
+    spec = find_spec(name)
+    return grade_spec(spec, InProcessRunner(target), load(), _seed(seed), include_hidden=include_hidden)
+
+
+def check(name: str, func: Callable | Mapping, seed: int | None = None) -> None:
+    """Check ``func`` (your ``name``) on the public groups of cases and show what passes.
+
+    Parameters
+    ----------
+    name : str
+        The function's name in the notebook, e.g. ``"log3"`` (or
+        ``"worked_numbers"``, with ``globals()`` as ``func``).
+    func : callable or mapping
+        Your function (or the notebook's variables).
+    seed : int, optional
+        Fix the random cases (a fresh seed otherwise; it is shown).
+    """
+    try:
+        result = _run(name, func, include_hidden=False, seed=seed)
+    except (KeyError, RubricError) as error:
+        print(f"check({name!r}, ...) could not run: {error}")
+        return
+    passed = all(g.passed for g in result.groups)
+    verdict = "all public checks pass" if passed else "not yet"
+    title = f"{name}: {verdict} ({sum(g.passed for g in result.groups)} of {len(result.groups)} groups)"
+    _show(Report(result, title))
+
+
+def grade(name: str, func: Callable | Mapping, seed: int | None = None) -> float:
+    """Grade ``func`` on every group (hidden ones too), show the report and return the points.
+
+    For nbgrader's grade cells: make this the cell's last expression.
+    """
+    try:
+        result = _run(name, func, include_hidden=True, seed=seed)
+    except (KeyError, RubricError) as error:
+        print(f"grade({name!r}, ...) could not run: {error}")
+        return 0.0
+    print(feedback.function_text(result, f"{name}: graded"))
+    return result.score

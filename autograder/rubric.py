@@ -1,0 +1,101 @@
+"""The rubric (``rubric.toml``): points and tolerance of every group, checked against the cases.
+
+An instructor edits the TOML file; :func:`load` refuses a rubric that does
+not fit the cases (a group without points, points for a group that does not
+exist, a total that does not add up) with a message that names the problem.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from .cases import SPECS, Spec
+
+#: The rubric shipped with the kit.
+DEFAULT_PATH = Path(__file__).with_name("rubric.toml")
+#: An environment variable that points the notebooks' grade cells at another rubric.
+ENVIRONMENT_VARIABLE = "AUTOGRADER_RUBRIC"
+
+
+class RubricError(ValueError):
+    """The rubric does not fit the grading cases."""
+
+
+@dataclass(frozen=True)
+class Weight:
+    points: float
+    tolerance: float
+
+
+@dataclass(frozen=True)
+class Rubric:
+    """Points and tolerances, by function and group name."""
+
+    weights: Mapping[str, Mapping[str, Weight]]
+    path: str
+
+    def weight(self, function: str, group: str) -> Weight:
+        return self.weights[function][group]
+
+    def function_points(self, function: str) -> float:
+        return sum(w.points for w in self.weights[function].values())
+
+    @property
+    def total(self) -> float:
+        return sum(self.function_points(f) for f in self.weights)
+
+
+def load(path: str | os.PathLike | None = None, specs: Mapping[str, Spec] = SPECS) -> Rubric:
+    """Read and check a rubric (the kit's own by default, or ``$AUTOGRADER_RUBRIC``).
+
+    Raises
+    ------
+    RubricError
+        If the file cannot be read or does not fit the cases.
+    """
+    path = Path(path or os.environ.get(ENVIRONMENT_VARIABLE) or DEFAULT_PATH)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as error:
+        raise RubricError(f"cannot read the rubric {path}: {error}") from None
+    default = data.get("defaults", {}).get("tolerance", 1e-6)
+    weights: dict[str, dict[str, Weight]] = {}
+    problems: list[str] = []
+    unknown = [key for key in data if key not in specs and key not in ("total", "defaults")]
+    problems += [f"[{key}] is not a graded function (known: {', '.join(specs)})" for key in unknown]
+    for name, spec in specs.items():
+        table = data.get(name)
+        if table is None:
+            problems.append(f"[{name}] is missing")
+            continue
+        groups = {g.name for g in spec.groups}
+        for extra in sorted(set(table) - groups):
+            problems.append(f"[{name}] \"{extra}\" is not a group of {name} (groups: {', '.join(sorted(groups))})")
+        weights[name] = {}
+        for group in spec.groups:
+            if group.name not in table:
+                problems.append(f"[{name}] has no points for group \"{group.name}\"")
+                continue
+            entry = table[group.name]
+            if isinstance(entry, Mapping):
+                points, tolerance = entry.get("points"), entry.get("tolerance", default)
+            else:
+                points, tolerance = entry, default
+            if not isinstance(points, (int, float)) or isinstance(points, bool) or points < 0:
+                problems.append(f"[{name}] \"{group.name}\": points must be a number >= 0, got {points!r}")
+                continue
+            if not isinstance(tolerance, (int, float)) or not tolerance > 0:
+                problems.append(f"[{name}] \"{group.name}\": tolerance must be a number > 0, got {tolerance!r}")
+                continue
+            weights[name][group.name] = Weight(float(points), float(tolerance))
+    rubric = Rubric(weights, str(path))
+    if not problems and "total" in data and not math.isclose(rubric.total, data["total"]):
+        problems.append(f"the points add up to {rubric.total:g}, but total = {data['total']:g}")
+    if problems:
+        raise RubricError(f"the rubric {path} does not fit the grading cases:\n  " + "\n  ".join(problems))
+    return rubric

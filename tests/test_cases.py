@@ -1,0 +1,89 @@
+"""The grading cases as data: every function of the DESIGN table, named groups, reproducible seeds."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import rigidbody as rb
+from autograder.cases import SPECS, group_rng, spec
+from autograder.outcome import to_plain
+
+DESIGN_FUNCTIONS = [
+    "skew", "unskew", "rodrigues", "exp3", "axis_angle", "log3", "rp_to_trans", "trans_to_rp", "trans_inv",
+    "to_homogeneous", "from_homogeneous", "transform_point", "displace_fixed", "displace_body",
+]
+
+
+def test_every_function_of_the_design_table_is_graded():
+    assert [name for name in SPECS if name in DESIGN_FUNCTIONS] == DESIGN_FUNCTIONS
+    assert set(SPECS) == set(DESIGN_FUNCTIONS) | {"worked_numbers"}
+
+
+@pytest.mark.parametrize("name", list(SPECS))
+def test_each_spec_has_slide_examples_named_groups_and_hints(name):
+    s = SPECS[name]
+    kinds = {g.kind for g in s.groups}
+    assert "slide" in kinds
+    for g in s.groups:
+        assert g.hint, f"{name}: {g.name} has no hint"
+        assert g.kind in {"slide", "random", "edge", "robustness"}
+        assert g.hidden == (g.kind == "robustness")
+    if s.kind == "function":
+        assert {"integer input", "lists and tuples", "input not modified"} <= {g.name for g in s.groups}
+        assert "random" in kinds
+
+
+@pytest.mark.parametrize("name", list(SPECS))
+def test_cases_are_reproducible_from_the_seed_and_differ_between_seeds(name):
+    s = SPECS[name]
+    for g in s.groups:
+        a = g.make(group_rng(5, name, g.name))
+        b = g.make(group_rng(5, name, g.name))
+        assert len(a) == len(b) > 0
+        for x, y in zip(a, b):
+            assert x.label == y.label
+            for u, v in zip(x.args, y.args):
+                assert np.array_equal(np.asarray(u), np.asarray(v))
+        if g.kind == "random":
+            c = g.make(group_rng(6, name, g.name))
+            assert not all(np.array_equal(np.asarray(x.args[0]), np.asarray(y.args[0])) for x, y in zip(a, c))
+
+
+@pytest.mark.parametrize("name", [n for n, s in SPECS.items() if s.kind == "function"])
+def test_inputs_are_plain_data(name):
+    for g in SPECS[name].groups:
+        for case in g.make(group_rng(1, name, g.name)):
+            for arg in case.args:
+                plain = to_plain(arg)
+                assert type(plain) is type(arg) or isinstance(arg, float)
+
+
+def test_the_edge_cases_of_the_slides_are_there():
+    log3 = spec("log3")
+    (case,) = log3.group("theta = pi about x").make(group_rng(0, "log3", "theta = pi about x"))
+    R = case.args[0]
+    assert R[2, 2] == -1.0 and np.array_equal(R, np.diag([1.0, -1.0, -1.0]))
+    (identity,) = log3.group("R = I").make(group_rng(0, "log3", "R = I"))
+    assert np.array_equal(identity.args[0], np.eye(3))
+    ints = log3.group("integer input").make(group_rng(0, "log3", "integer input"))
+    assert all(case.args[0].dtype == np.int64 for case in ints)
+    lists = log3.group("lists and tuples").make(group_rng(0, "log3", "lists and tuples"))
+    assert {type(case.args[0]) for case in lists} == {list, tuple}
+
+
+def test_random_rotations_stay_away_from_pi_and_robustness_cases_come_close():
+    cases = spec("axis_angle").group("random").make(group_rng(3, "axis_angle", "random"))
+    assert max(rb.axis_angle(c.args[0])[1] for c in cases) <= math.pi - 1e-2
+    near = spec("axis_angle").group("theta just below pi").make(group_rng(3, "axis_angle", "theta just below pi"))
+    gaps = sorted(math.pi - c.truth["theta"] for c in near)
+    assert gaps[0] < 1e-7 and gaps[-1] <= 1.0001e-4
+    tiny = spec("log3").group("tiny theta").make(group_rng(3, "log3", "tiny theta"))
+    assert min(c.truth["theta"] for c in tiny) <= 1e-9
+
+
+def test_unknown_names_get_a_clear_error():
+    with pytest.raises(KeyError, match="no graded function named 'log4'; the graded names are: skew"):
+        spec("log4")

@@ -1,0 +1,93 @@
+"""The in-process runner: quiet, time-limited, watching for the reference, copying inputs."""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+import warnings
+
+import numpy as np
+
+import rigidbody as rb
+from autograder.cases import SPECS, Case
+from autograder.inprocess import InProcessRunner
+from tests.implementations import slides
+
+SPEC = SPECS["log3"]
+GROUP = SPEC.group("slide examples")
+CASE = Case("R_b", (np.array(rb.examples.SLIDE.R_b),))
+
+
+def _run(func, **kw):
+    return InProcessRunner(func, **kw).run(SPEC, GROUP, [CASE])[0]
+
+
+def test_printing_warnings_and_fp_errors_are_captured(capfd):
+    def noisy(R):
+        print("debugging", R)
+        print("to stderr", file=sys.stderr)
+        os.write(2, b"C-level stderr\n")
+        warnings.warn("careful")
+        np.float64(1.0) / np.float64(0.0)
+        return slides.log3(R)
+
+    outcome = _run(noisy)
+    out, err = capfd.readouterr()
+    assert outcome.status == "returned" and outcome.printed > 20
+    assert out == "" and err == ""
+
+
+def test_a_loop_is_stopped_after_the_time_limit():
+    def loop(R):
+        while True:
+            pass
+
+    started = time.perf_counter()
+    outcome = _run(loop, time_limit_seconds=0.2)
+    assert outcome.status == "timeout" and time.perf_counter() - started < 2
+    runner = InProcessRunner(loop, time_limit_seconds=0.1)
+    outcomes = runner.run(SPEC, GROUP, [CASE, CASE, CASE])
+    assert [o.status for o in outcomes] == ["timeout", "skipped", "skipped"]
+
+
+def test_calling_the_reference_is_detected():
+    assert _run(lambda R: rb.log3(R)).status == "reference"
+    assert _run(lambda R: slides.skew(rb.unskew(slides.log3(R)))).status == "reference"
+    assert _run(slides.log3).status == "returned"
+
+
+def test_exceptions_keep_the_students_own_traceback_lines_only():
+    def broken(R):
+        return np.linalg.inv(np.zeros((3, 3)))
+
+    outcome = _run(broken)
+    assert outcome.status == "raised" and outcome.error.startswith("LinAlgError")
+    assert any("broken" in line for line in outcome.traceback)
+    assert not any("numpy" in line for line in outcome.traceback)
+    assert "LinAlgError" in outcome.exception_types and "Exception" in outcome.exception_types
+
+
+def test_system_exit_is_an_outcome_not_the_end():
+    assert _run(lambda R: sys.exit(3)).status == "raised"
+
+
+def test_the_student_gets_a_copy_and_mutation_is_seen():
+    seen = []
+
+    def mutate(R):
+        seen.append(R)
+        R[0, 0] = 99.0
+        return slides.log3(np.eye(3))
+
+    outcome = _run(mutate)
+    assert CASE.args[0][0, 0] == 0.0  # the case itself is untouched
+    assert outcome.args_after[0][0, 0] == 99.0
+
+
+def test_values_are_read_from_a_namespace():
+    spec = SPECS["worked_numbers"]
+    group = spec.group("T_bc")
+    case = group.make(None)[0]
+    assert InProcessRunner({"T_bc": np.eye(4)}).run(spec, group, [case])[0].value.shape == (4, 4)
+    assert InProcessRunner({}).run(spec, group, [case])[0].status == "missing"

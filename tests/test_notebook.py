@@ -1,0 +1,81 @@
+"""check() and grade(): what the notebooks' cells call."""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from autograder import check, grade
+from autograder.rubric import load
+from tests.implementations import slides
+
+
+def test_check_prints_a_table_of_the_public_groups_and_never_raises(capsys):
+    check("log3", slides.log3, seed=3)
+    out = capsys.readouterr().out
+    assert "log3: all public checks pass" in out and "seed 3" in out
+    assert "PASS  slide examples" in out and "hidden" not in out
+
+
+def test_check_explains_a_failure_with_input_expected_returned_and_hint(capsys):
+    def no_pi_branch(R):
+        R = np.asarray(R, dtype=float)
+        theta = np.arccos((np.trace(R) - 1) / 2)
+        if theta == 0:
+            return np.zeros((3, 3))
+        w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2])) if np.isclose(np.trace(R), -1) \
+            else np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
+        return slides.skew(w * theta)
+
+    check("log3", no_pi_branch, seed=3)
+    out = capsys.readouterr().out
+    assert "FAIL  theta = pi about x" in out
+    assert "R = Rot(x, pi)" in out and "expected:" in out and "returned:" in out
+    assert "division by zero in 1 / sqrt(2 (1 + r33))" in out
+
+
+def test_check_with_a_bad_name_says_so(capsys):
+    check("log4", slides.log3)
+    assert "no graded function named 'log4'" in capsys.readouterr().out
+
+
+def test_check_of_the_stub_explains_once(capsys):
+    def stub(R):
+        raise NotImplementedError()
+
+    check("log3", stub, seed=1)
+    out = capsys.readouterr().out
+    assert out.count("this is still the stub") == 1
+    assert "failing the same way" in out
+
+
+def test_grade_returns_the_points_including_hidden_groups(capsys):
+    assert grade("log3", slides.log3, seed=5) == load().function_points("log3")
+    out = capsys.readouterr().out
+    assert "(hidden)" in out
+
+
+def test_grade_writes_nothing_to_stderr_even_when_the_student_warns(capfd):
+    def warns(R):
+        import warnings
+
+        warnings.warn("deprecated")
+        print("oops", file=sys.stderr)
+        return slides.log3(R)
+
+    score = grade("log3", warns, seed=5)
+    out, err = capfd.readouterr()
+    assert err == "" and score == load().function_points("log3")
+
+
+def test_grade_of_the_worked_numbers_reads_variables(capsys):
+    namespace = {k: getattr(slides, k) for k in ("T_bc", "T_cb", "T_sb_fixed", "T_sb_body")}
+    assert grade("worked_numbers", namespace) == load().function_points("worked_numbers")
+    assert grade("worked_numbers", {}) == 0
+
+
+def test_the_seed_comes_from_the_environment(monkeypatch, capsys):
+    monkeypatch.setenv("AUTOGRADER_SEED", "1234")
+    check("skew", slides.skew)
+    assert "seed 1234" in capsys.readouterr().out
