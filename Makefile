@@ -15,9 +15,9 @@ STAMP := $(VENV)/.installed
 
 # nbgrader runs `alembic` as a subprocess: the venv's bin/ must be on PATH.
 export PATH := $(BIN):$(PATH)
-# No output files from Python in the source tree, no interactive backend.
+# No bytecode files in the source tree.  (No MPLBACKEND here: it would
+# override the notebooks' inline backend and their figures would vanish.)
 export PYTHONDONTWRITEBYTECODE := 1
-export MPLBACKEND := Agg
 
 .PHONY: demo test lab bench release setup clean
 
@@ -42,7 +42,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/run.py
 
 release: $(STAMP)
-	@echo "no solutions/ yet"
+	$(BIN)/python -m autograder release
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

@@ -2,11 +2,14 @@
 
 Verbs:
   rubric        print the rubric: points and tolerance of every group
+  release       write the rubric's points into solutions/, generate notebooks/ with nbgrader
+  grade         grade submissions with the isolated grader (results.json, feedback.md, grades.csv)
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 
@@ -37,6 +40,20 @@ def parser() -> argparse.ArgumentParser:
     rubric = verbs.add_parser("rubric", help="print the rubric: points and tolerance of every group")
     rubric.add_argument("--rubric", help="a rubric TOML file (default: the kit's own)")
     rubric.set_defaults(run=_rubric)
+    grade = verbs.add_parser("grade", help="grade submissions with the isolated grader")
+    grade.add_argument("paths", nargs="+", metavar="PATH",
+                       help="a notebook, a student's folder, a class folder, or nbgrader's submitted/")
+    grade.add_argument("--out", required=True, metavar="DIR", help="where results.json, feedback.md, grades.csv go")
+    grade.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1), help="submissions graded at once")
+    grade.add_argument("--seed", type=int, help="the seed of the random cases (default: fresh, or the interrupted run's)")
+    grade.add_argument("--timeout", type=float, default=2.0, metavar="SECONDS", help="CPU time of one call (2 s)")
+    grade.add_argument("--force", action="store_true", help="grade again students already graded in DIR")
+    grade.add_argument("--rubric", help="a rubric TOML file (default: the kit's own)")
+    grade.add_argument("--quiet", action="store_true", help="no progress bar")
+    grade.add_argument("--no-landlock", action="store_true", help=argparse.SUPPRESS)
+    grade.set_defaults(run=lambda args: __import__("autograder.batch", fromlist=["main"]).main(args))
+    release = verbs.add_parser("release", help="sync the rubric's points into solutions/ and generate notebooks/")
+    release.set_defaults(run=lambda args: __import__("autograder.release", fromlist=["main"]).main())
     return top
 
 

@@ -15,6 +15,7 @@ to a few units of float64 epsilon:
 * :mod:`rigidbody.numerics` -- every numerical threshold, in one place.
 """
 
+from . import examples  # noqa: F401  (rb.examples.SLIDE: the slides' numbers)
 from .se3 import (
     Rot,
     Trans,

@@ -1,0 +1,68 @@
+"""``make release``: write the rubric's points into the solutions' grade cells, then let nbgrader
+generate the student release in ``notebooks/``.
+
+The release is never edited by hand: ``tests/test_release.py`` regenerates it
+in a temporary folder and requires the committed one to be byte for byte
+what nbgrader makes from ``solutions/``.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+
+from .rubric import Rubric, load
+
+ASSIGNMENT = "matrix_logarithm"
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def grade_cells(notebook: nbformat.NotebookNode):
+    """The nbgrader grade cells of a notebook, with the function each one checks."""
+    for cell in notebook.cells:
+        meta = cell.get("metadata", {}).get("nbgrader", {})
+        grade_id = meta.get("grade_id", "")
+        if meta.get("grade") and grade_id.startswith("check_"):
+            yield cell, grade_id[len("check_"):]
+
+
+def sync_points(solutions: Path, rubric: Rubric) -> list[str]:
+    """Set every grade cell's points to its function's total in the rubric; the notebooks changed."""
+    changed = []
+    for path in sorted((solutions / ASSIGNMENT).glob("*.ipynb")):
+        notebook = nbformat.read(path, as_version=4)
+        dirty = False
+        for cell, function in grade_cells(notebook):
+            points = rubric.function_points(function)
+            if cell.metadata["nbgrader"].get("points") != points:
+                cell.metadata["nbgrader"]["points"] = points
+                dirty = True
+        if dirty:
+            nbformat.write(notebook, path)
+            changed.append(path.name)
+    return changed
+
+
+def generate(course: Path = ROOT) -> None:
+    """Run ``nbgrader generate_assignment`` in ``course`` (which holds ``nbgrader_config.py``)."""
+    env = dict(os.environ)
+    env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")  # nbgrader runs alembic
+    subprocess.run(
+        [sys.executable, "-m", "nbgrader", "generate_assignment", ASSIGNMENT, "--force", "--log-level=WARN"],
+        cwd=course,
+        env=env,
+        check=True,
+    )
+
+
+def main(course: Path = ROOT) -> int:
+    changed = sync_points(course / "solutions", load())
+    if changed:
+        print(f"points updated from the rubric in: {', '.join(changed)}")
+    generate(course)
+    print(f"release written to {course / 'notebooks' / ASSIGNMENT}")
+    return 0

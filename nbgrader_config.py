@@ -1,0 +1,19 @@
+"""nbgrader's configuration for the course: solutions/ is the source, notebooks/ the student release.
+
+One assignment, ``matrix_logarithm``, with four notebooks.  nbgrader's own
+``source/`` and ``release/`` folder names are replaced by this kit's
+``solutions/`` and ``notebooks/``; everything else (``submitted/``,
+``autograded/``, ``feedback/``, ``gradebook.db``) is nbgrader's default and
+git-ignored.
+"""
+
+c = get_config()  # noqa: F821 (nbgrader provides it)
+
+c.CourseDirectory.course_id = "so3-se3"
+c.CourseDirectory.source_directory = "solutions"
+c.CourseDirectory.release_directory = "notebooks"
+
+# Restore deleted grade cells at autograde, so a student cannot skip a test by deleting it.
+c.OverwriteCells.add_missing_cells = True
+# A cell that loops is stopped after 60 s (the grade cells themselves time each call out after 2 s).
+c.ExecutePreprocessor.timeout = 60

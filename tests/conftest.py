@@ -1,0 +1,5 @@
+"""Test set-up: a headless matplotlib for the test process (never for the notebooks it executes)."""
+
+import matplotlib
+
+matplotlib.use("Agg")
