@@ -3,6 +3,7 @@
 # pyproject.toml is newer than the last install).
 #
 #   make demo      the main job: build the student release, grade the sample submissions
+#                  (grading/samples/ -> grading/results/, both git-ignored)
 #   make test      the whole test suite
 #   make lab       JupyterLab on notebooks/
 #   make bench     the benchmarks (ratios against baselines measured in the same run)
@@ -30,7 +31,9 @@ $(STAMP): environment.txt pyproject.toml
 	@touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/python -m rigidbody
+	$(BIN)/python -m autograder release
+	$(BIN)/python -m autograder samples grading/samples
+	$(BIN)/python -m autograder grade grading/samples --out grading/results --force
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

@@ -15,5 +15,3 @@ c.CourseDirectory.release_directory = "notebooks"
 
 # Restore deleted grade cells at autograde, so a student cannot skip a test by deleting it.
 c.OverwriteCells.add_missing_cells = True
-# A cell that loops is stopped after 60 s (the grade cells themselves time each call out after 2 s).
-c.ExecutePreprocessor.timeout = 60

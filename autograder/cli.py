@@ -4,6 +4,7 @@ Verbs:
   rubric        print the rubric: points and tolerance of every group
   release       write the rubric's points into solutions/, generate notebooks/ with nbgrader
   grade         grade submissions with the isolated grader (results.json, feedback.md, grades.csv)
+  samples       write the sample submissions (the reference, classic mistakes, a hostile one)
 """
 
 from __future__ import annotations
@@ -52,6 +53,9 @@ def parser() -> argparse.ArgumentParser:
     grade.add_argument("--quiet", action="store_true", help="no progress bar")
     grade.add_argument("--no-landlock", action="store_true", help=argparse.SUPPRESS)
     grade.set_defaults(run=lambda args: __import__("autograder.batch", fromlist=["main"]).main(args))
+    samples = verbs.add_parser("samples", help="write the sample submissions into DIR")
+    samples.add_argument("out", metavar="DIR")
+    samples.set_defaults(run=lambda args: __import__("autograder.samples", fromlist=["main"]).main(args))
     release = verbs.add_parser("release", help="sync the rubric's points into solutions/ and generate notebooks/")
     release.set_defaults(run=lambda args: __import__("autograder.release", fromlist=["main"]).main())
     return top

@@ -10,7 +10,7 @@ judges and rubric give the same score whichever ran the code.
 from __future__ import annotations
 
 import secrets
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -26,6 +26,43 @@ class Runner(Protocol):
 
     def run(self, spec: Spec, group: Group, cases: Sequence[Case]) -> list[Outcome]:
         """One outcome per case, in order (``"skipped"`` for cases not run)."""
+
+
+#: Seconds one call of a graded function may take (CPU time in the isolated grader).
+CALL_SECONDS = 2.0
+#: Seconds all the calls of one function may take together; then its remaining groups are not run.
+FUNCTION_BUDGET = 10.0
+#: Groups of one function that may end in a time-out before its remaining groups are not run.
+TIMED_OUT_GROUPS = 2
+
+
+class Budget:
+    """How much more a runner may spend on one function: the same rule for both engines.
+
+    A function that keeps timing out, or uses up its time, is not run on its
+    remaining groups (they fail with the reason): one infinite loop costs a
+    few seconds, not seconds times groups, and both engines give it the same
+    score.
+    """
+
+    def __init__(self, seconds: float = FUNCTION_BUDGET, timed_out_groups: int = TIMED_OUT_GROUPS) -> None:
+        self.seconds = seconds
+        self.timed_out_groups = timed_out_groups
+        self.spent = 0.0
+        self.timeouts = 0
+
+    def refusal(self) -> str:
+        """Why the next group is not run, or ""."""
+        if self.timeouts >= self.timed_out_groups:
+            return f"not run: the function timed out in {self.timeouts} groups"
+        if self.spent > self.seconds:
+            return f"not run: the function used up its {self.seconds:g} s of grading time"
+        return ""
+
+    def spend(self, seconds: float, outcomes: Sequence[Outcome]) -> None:
+        self.spent += seconds
+        if any(o.status == "timeout" for o in outcomes):
+            self.timeouts += 1
 
 
 def fresh_seed() -> int:
@@ -156,11 +193,14 @@ def grade_spec(
     rubric: Rubric,
     seed: int | None = None,
     include_hidden: bool = True,
+    cases_for: Callable[[Spec, Group, int], Sequence[Case]] | None = None,
 ) -> FunctionResult:
     """Grade every group of ``spec`` (the public ones only, unless ``include_hidden``).
 
     A group scores its rubric points when all of its cases pass.  ``seed``
-    fixes the random cases (a fresh one when None).
+    fixes the random cases (a fresh one when None).  ``cases_for(spec, group,
+    seed)`` supplies the cases (the isolated grader makes them once per run);
+    by default each group makes them from its own generator.
     """
     seed = fresh_seed() if seed is None else int(seed)
     results = []
@@ -168,7 +208,10 @@ def grade_spec(
         if group.hidden and not include_hidden:
             continue
         weight = rubric.weight(spec.name, group.name)
-        cases = list(group.make(group_rng(seed, spec.name, group.name)))
+        if cases_for is None:
+            cases = list(group.make(group_rng(seed, spec.name, group.name)))
+        else:
+            cases = list(cases_for(spec, group, seed))
         outcomes = runner.run(spec, group, cases)
         failed, first = 0, None
         for case, outcome in zip(cases, outcomes):

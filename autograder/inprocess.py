@@ -33,12 +33,9 @@ from pathlib import Path
 import numpy as np
 
 from .cases import Case, Group, Spec
+from .engine import CALL_SECONDS, Budget
 from .outcome import Outcome, to_plain
 
-#: Seconds one call may take.
-TIME_LIMIT = 2.0
-#: Seconds all the calls of one function may take together.
-FUNCTION_BUDGET = 20.0
 
 def _package_dirs() -> tuple[str, ...]:
     import rigidbody
@@ -180,20 +177,22 @@ class InProcessRunner:
     def __init__(
         self,
         target: Callable | Mapping,
-        time_limit_seconds: float = TIME_LIMIT,
-        budget_seconds: float = FUNCTION_BUDGET,
+        time_limit_seconds: float = CALL_SECONDS,
         watch_reference: bool = True,
     ) -> None:
         self.target = target
         self.time_limit = time_limit_seconds
-        self.budget = budget_seconds
-        self.spent = 0.0
+        self.budget = Budget()
         # grading the reference itself (the kit's own tests) is the one time it may run
         self.reference = _reference_files() if watch_reference else frozenset()
 
     def run(self, spec: Spec, group: Group, cases: Sequence[Case]) -> list[Outcome]:
+        refusal = self.budget.refusal()
+        if refusal:
+            return [Outcome("skipped", error=refusal) for _ in cases]
         outcomes: list[Outcome] = []
         stop = ""
+        started = time.perf_counter()
         for case in cases:
             if stop:
                 outcomes.append(Outcome("skipped", error=stop))
@@ -201,14 +200,11 @@ class InProcessRunner:
             if spec.kind == "values":
                 outcomes.append(self._value(case.args[0]))
                 continue
-            started = time.perf_counter()
             outcome = self._call(case.args)
-            self.spent += time.perf_counter() - started
             outcomes.append(outcome)
             if outcome.status == "timeout":
                 stop = "not run after a time-out in this group"
-            elif self.spent > self.budget:
-                stop = f"not run: the function used up its {self.budget:g} s of grading time"
+        self.budget.spend(time.perf_counter() - started, outcomes)
         return outcomes
 
     def _value(self, name: str) -> Outcome:

@@ -1,14 +1,9 @@
 """What one call of a student's function produced, as plain data the grader can trust.
 
-A judge never touches the student's objects.  Whatever a function returns is
-first turned into *plain data* by :func:`to_plain`: exact ``numpy.ndarray``
-copies, Python floats and ints, tuples and lists of those -- or an
-:class:`Opaque` description for anything else (a list is kept as a list so
-that "returned a list, not an ndarray" can be said; an ndarray subclass, an
-object with a lying ``__eq__`` or ``__array__``, a string ... become
-``Opaque``).  In the isolated grader this happens in the student's process
-and the plain data crosses as JSON (:mod:`autograder.wire`); in-process it
-happens right after the call.
+The conversion of returned values into plain data lives in
+:mod:`autograder.plain` (shared with the isolated grader's worker); this
+module adds the :class:`Outcome` of a call and the descriptions used in
+feedback.
 """
 
 from __future__ import annotations
@@ -17,60 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: Largest array the grader accepts back (entries); a 4x4 result is 16.
-MAX_ENTRIES = 10_000
-#: Nesting depth accepted for tuples and lists.
-MAX_DEPTH = 4
-
-
-@dataclass(frozen=True)
-class Opaque:
-    """Something that is not plain data: described, never used."""
-
-    description: str
-
-    def __str__(self) -> str:
-        return self.description
-
-
-#: numpy's own scalar types (exact types only: a subclass is not plain data).
-_NUMPY_SCALARS = frozenset(
-    t for t in set(np.sctypeDict.values()) if issubclass(t, (np.floating, np.integer, np.bool_))
-)
-
-
-def _type_name(value: object) -> str:
-    kind = type(value)
-    module = getattr(kind, "__module__", "")
-    name = getattr(kind, "__qualname__", kind.__name__)
-    return name if module in ("builtins", "") else f"{module}.{name}"
-
-
-def to_plain(value: object, depth: int = 0):
-    """Plain data for ``value``: ndarray copies, floats, ints, tuples, lists, None or :class:`Opaque`.
-
-    Never calls a method of ``value`` except through numpy on an exact
-    ``ndarray`` (whose type the student cannot change).
-    """
-    kind = type(value)
-    if kind is np.ndarray:
-        if value.dtype.kind not in "biuf" or value.dtype.hasobject:
-            return Opaque(f"a numpy.ndarray of dtype {value.dtype}")
-        if value.size > MAX_ENTRIES:
-            return Opaque(f"a numpy.ndarray of shape {value.shape} (too large)")
-        return np.array(value, copy=True)
-    if kind is float or kind is int or kind is bool or value is None:
-        return value
-    if kind in _NUMPY_SCALARS:
-        return value.item()
-    if kind is tuple or kind is list:
-        if depth >= MAX_DEPTH or len(value) > MAX_ENTRIES:
-            return Opaque(f"a {kind.__name__} nested too deep or too long")
-        items = [to_plain(item, depth + 1) for item in value]
-        return tuple(items) if kind is tuple else items
-    if isinstance(value, np.ndarray):
-        return Opaque(f"a {_type_name(value)} (a subclass of numpy.ndarray, not an ndarray)")
-    return Opaque(f"a {_type_name(value)}")
+from .plain import MAX_DEPTH, MAX_ENTRIES, Opaque, to_plain  # noqa: F401 (re-exported)
 
 
 def describe(value) -> str:

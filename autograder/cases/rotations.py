@@ -316,7 +316,7 @@ EXP3 = Spec(
         Group(
             "tiny theta",
             lambda rng: [_exp3_case(f"W = [omega_hat] {t:g}, omega_hat = {_fmt_axis(a)}", a * t)
-                         for t, a in zip((1e-6, 1e-7, 1e-8, 1e-9), sampling.random_unit_vectors(rng, 4))],
+                         for t, a in zip((1e-6, 1e-7, 1e-8, 1e-9, 1e-12), sampling.random_unit_vectors(rng, 5))],
             judge_exp3_tiny,
             "for tiny theta keep the first-order term: e^W = I + W + O(theta^2); a threshold below which "
             "you return I (like Modern Robotics' NearZero, 1e-6) throws it away",
@@ -407,7 +407,7 @@ def _log_integers() -> list[Case]:
 
 def _log_tiny(rng: np.random.Generator) -> list[Case]:
     cases = []
-    for theta, axis in zip((1e-6, 1e-7, 1e-8, 1e-9), sampling.random_unit_vectors(rng, 4)):
+    for theta, axis in zip((1e-6, 1e-7, 1e-8, 1e-9, 1e-12), sampling.random_unit_vectors(rng, 5)):
         cases.append(_log_case(f"R = Rot({_fmt_axis(axis)}, {theta:g})", rb.rodrigues(axis, theta), axis, theta))
     return cases
 
