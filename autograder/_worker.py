@@ -30,6 +30,7 @@ go in; only plain data (JSON, :mod:`autograder.plain`) comes out.
 from __future__ import annotations
 
 import builtins
+import collections
 import ctypes
 import importlib.abc
 import importlib.machinery
@@ -60,6 +61,12 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot  # noqa: E402
+
+try:  # what the notebooks (and students) import besides: paid once here, not once per notebook
+    import scipy.linalg  # noqa: F401
+    import scipy.spatial.transform  # noqa: F401
+except ImportError:
+    pass
 
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 POISONED = ("rigidbody", "autograder")
@@ -359,9 +366,36 @@ def child_main(cells, skip, requests_fd, replies_fd, scratch) -> None:
             _serve_call(request, namespace, sink, replies_fd)
 
 
+class _Batch:
+    """Reply lines collected and written in bursts: a context switch per 32 KB, not per case.
+
+    A burst is also written when 20 ms have passed, so a slow function's
+    replies still reach the worker while it runs (its time limit is measured
+    while the worker waits).
+    """
+
+    def __init__(self, fd: int) -> None:
+        self.fd, self.parts, self.size, self.since = fd, [], 0, time.monotonic()
+
+    def add(self, message: dict) -> None:
+        line = (json.dumps(message, separators=(",", ":")) + "\n").encode()
+        self.parts.append(line)
+        self.size += len(line)
+        if self.size > 32768 or time.monotonic() - self.since > 0.02:
+            self.flush()
+
+    def flush(self) -> None:
+        if self.parts:
+            view = memoryview(b"".join(self.parts))
+            while view:
+                view = view[os.write(self.fd, view):]
+        self.parts, self.size, self.since = [], 0, time.monotonic()
+
+
 def _serve_call(request, namespace, sink, replies_fd) -> None:
-    """Run the graded function on each case; one reply line per case, written at once."""
+    """Run the graded function on each case; one reply line per case, written in bursts."""
     name, kind, mutation = request["name"], request["kind"], bool(request.get("mutation"))
+    batch = _Batch(replies_fd)
     for args_tagged in request["cases"]:
         before = sink.count
         _reference_touched[0] = False
@@ -390,7 +424,8 @@ def _serve_call(request, namespace, sink, replies_fd) -> None:
         if _reference_touched[0]:
             reply = {"status": "reference", "error": "it uses the reference library rigidbody"}
         reply["printed"] = sink.count - before
-        _send(replies_fd, reply)
+        batch.add(reply)
+    batch.flush()
 
 
 # =============================================================================
@@ -456,7 +491,8 @@ class Child:
         LIVE_CHILDREN.add(pid)
         os.close(requests_r)
         os.close(replies_w)
-        self.buffer = b""
+        self.lines: collections.deque[bytes] = collections.deque()
+        self.partial = b""
         self.dead = False
         self.exit_reason = ""
 
@@ -475,18 +511,20 @@ class Child:
     def read_raw(self, cpu_limit: float, wall_limit: float):
         """The next reply line (bytes), or ``("timeout"|"crashed", reason)``; kills the child on a time-out.
 
-        The child's CPU time is read from /proc only while waiting: a fast reply costs a select and a read.
+        The child's CPU time is read from /proc only while waiting: a reply that
+        is already there costs nothing but taking it from the list.
         """
         cpu_start, wall_start = None, time.monotonic()
-        while b"\n" not in self.buffer:
+        while not self.lines:
             ready, _, _ = select.select([self.replies_r], [], [], 0.02)
             if ready:
-                chunk = os.read(self.replies_r, 1 << 16)
+                chunk = os.read(self.replies_r, 1 << 17)
                 if not chunk:
                     self._reap()
                     return ("crashed", self.exit_reason)
-                self.buffer += chunk
-                if len(self.buffer) > REPLY_LIMIT:
+                *complete, self.partial = (self.partial + chunk).split(b"\n")
+                self.lines.extend(complete)
+                if len(self.partial) > REPLY_LIMIT:
                     self.kill()
                     return ("crashed", "its reply was too large")
                 continue
@@ -499,8 +537,7 @@ class Child:
             if time.monotonic() - wall_start > wall_limit:
                 self.kill()
                 return ("timeout", f"after {wall_limit:g} s of wall-clock time")
-        line, self.buffer = self.buffer.split(b"\n", 1)
-        return line
+        return self.lines.popleft()
 
     def read_line(self, cpu_limit: float, wall_limit: float):
         """The next reply, parsed (or the ``(status, reason)`` of :meth:`read_raw`)."""
@@ -700,7 +737,10 @@ def _call(notebook: Notebook, request: dict, raw_request: bytes) -> bytes:
 
 
 def main() -> None:
+    import gc
+
     ctypes.CDLL(None).prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: orphans come back to us
+    gc.freeze()  # the imported modules' objects are never scanned again: a forked child shares their pages
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the grader decides when we stop
     requests = sys.stdin.buffer
     replies = sys.stdout.buffer

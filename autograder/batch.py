@@ -26,7 +26,7 @@ from .cases import SPECS, Case, Group, Spec, group_rng
 from .engine import FunctionResult, fresh_seed, grade_spec
 from .results import SubmissionResult, grades_csv, read_results, write_atomically, write_submission
 from .rubric import Rubric
-from .sandbox import IsolatedRunner, Limits, MissingRunner, Worker
+from .sandbox import IsolatedRunner, Limits, MissingRunner, Worker, encode_cases
 from .submissions import Submission
 
 #: Every name the grader asks a notebook about: the graded functions and values.
@@ -62,8 +62,19 @@ class CaseBook:
             for group in spec.groups
         }
 
+        self._encoded: dict[tuple[str, str], str] = {}
+        self._lock = threading.Lock()
+
     def __call__(self, spec: Spec, group: Group, seed: int) -> list[Case]:
         return self.cases[(spec.name, group.name)]
+
+    def encoded(self, spec: Spec, group: Group, cases) -> str:
+        """The JSON of the group's inputs, made once for the whole class."""
+        key = (spec.name, group.name)
+        with self._lock:
+            if key not in self._encoded:
+                self._encoded[key] = encode_cases(self.cases[key])
+            return self._encoded[key]
 
 
 @dataclass
@@ -122,7 +133,7 @@ def grade_submission(submission: Submission, worker: Worker, rubric: Rubric, boo
             runner = MissingRunner(reason)
         else:
             found_in[spec.name] = located.file
-            runner = IsolatedRunner(worker, located.notebook, spec.name, limits.call_seconds)
+            runner = IsolatedRunner(worker, located.notebook, spec.name, limits.call_seconds, book.encoded)
         functions.append(grade_spec(spec, runner, rubric, book.seed, cases_for=book))
     try:
         worker.request({"op": "reset"})

@@ -33,6 +33,10 @@ def _returned_text(failure: Failure) -> str:
     }.get(outcome.status, outcome.status)
 
 
+def hidden_summary(group: GroupResult) -> str:
+    return f"{group.failed} of {group.cases} hidden cases fail"
+
+
 def summary(failure: Failure) -> str:
     """One line: why the group failed."""
     text = failure.reason if failure.outcome.status == "returned" else _returned_text(failure)
@@ -55,12 +59,19 @@ def failure_fields(failure: Failure) -> list[tuple[str, str]]:
     return rows
 
 
+HIDDEN_NOTE = "the cases of a hidden group are not shown"
+
+
 def _detailed(result: FunctionResult) -> dict[str, str]:
-    """Group name -> the group whose details explain it (itself, or an earlier one with the same failure)."""
+    """Group name -> the group whose details explain it (itself, or an earlier one with the same failure).
+
+    Hidden groups never show their cases (inputs, expected, returned): only
+    their hint (:func:`hidden_lines`).
+    """
     seen: dict[tuple[str, str], str] = {}
     owner = {}
     for g in result.groups:
-        if g.passed or g.failure is None:
+        if g.passed or g.failure is None or g.hidden:
             continue
         outcome = g.failure.outcome
         if outcome.status == "returned":
@@ -88,7 +99,7 @@ def function_text(result: FunctionResult, title: str = "") -> str:
         name = g.group + (" (hidden)" if g.hidden else "")
         row = f"  {'PASS' if g.passed else 'FAIL'}  {name:{width}s}  {g.points:g}/{g.max_points:g}"
         if not g.passed and g.failure is not None:
-            row += f"   {summary(g.failure)}"
+            row += f"   {hidden_summary(g) if g.hidden else summary(g.failure)}"
         lines.append(row)
     for g in result.groups:
         if owner.get(g.group) != g.group:
@@ -98,6 +109,10 @@ def function_text(result: FunctionResult, title: str = "") -> str:
         lines.append(f"\n  {g.group}: {g.failed} of {g.cases} cases fail{also}")
         for key, value in failure_fields(g.failure):
             lines.append(f"    {key + ':':10s} " + _indent(value, " " * 15))
+    for g in result.groups:
+        if g.hidden and not g.passed and g.failure is not None:
+            lines.append(f"\n  {g.group} (hidden): {hidden_summary(g)} ({HIDDEN_NOTE})")
+            lines.append(f"    {'hint:':10s} {g.failure.hint}")
     return "\n".join(lines)
 
 
@@ -111,7 +126,7 @@ def function_html(result: FunctionResult, title: str = "") -> str:
         colour = "#1a7f37" if g.passed else "#cf222e"
         mark = "&#10003;" if g.passed else "&#10007;"
         name = html.escape(g.group) + (" <em>(hidden)</em>" if g.hidden else "")
-        why = "" if g.passed or g.failure is None else html.escape(summary(g.failure))
+        why = "" if g.passed or g.failure is None else html.escape(hidden_summary(g) if g.hidden else summary(g.failure))
         rows.append(
             f"<tr><td style='color:{colour};font-weight:bold'>{mark}</td><td style='text-align:left'>{name}</td>"
             f"<td>{g.points:g}/{g.max_points:g}</td><td style='text-align:left;color:#57606a'>{why}</td></tr>"
@@ -129,6 +144,10 @@ def function_html(result: FunctionResult, title: str = "") -> str:
             f"<details open><summary><b>{html.escape(g.group)}</b>: {g.failed} of {g.cases} cases fail</summary>"
             f"<table>{items}</table></details>"
         )
+    for g in result.groups:
+        if g.hidden and not g.passed and g.failure is not None:
+            details.append(f"<details open><summary><b>{html.escape(g.group)}</b> (hidden): {hidden_summary(g)} "
+                           f"({HIDDEN_NOTE})</summary><p>hint: {html.escape(g.failure.hint)}</p></details>")
     note = f"<p>{html.escape(result.note)}</p>" if result.note else ""
     return (
         f"<div><p><b>{html.escape(head)}</b> &mdash; {result.score:g} of {result.max_score:g} points "
@@ -146,7 +165,7 @@ def function_markdown(result: FunctionResult) -> str:
     for g in result.groups:
         mark = "PASS" if g.passed else "FAIL"
         hidden = " *(hidden)*" if g.hidden else ""
-        why = "" if g.passed or g.failure is None else f" — {summary(g.failure)}"
+        why = "" if g.passed or g.failure is None else f" — {hidden_summary(g) if g.hidden else summary(g.failure)}"
         lines.append(f"- **{mark}** {g.group}{hidden}: {g.points:g} / {g.max_points:g}{why}")
     for g in result.groups:
         if owner.get(g.group) != g.group:
@@ -157,6 +176,9 @@ def function_markdown(result: FunctionResult) -> str:
                 lines += [f"- {key}:", "", "  ```", "  " + _indent(value, "  "), "  ```"]
             else:
                 lines.append(f"- {key}: {value}")
+    for g in result.groups:
+        if g.hidden and not g.passed and g.failure is not None:
+            lines += ["", f"**{g.name}** (hidden) — {hidden_summary(g)} ({HIDDEN_NOTE})", "", f"- hint: {g.failure.hint}"]
     return "\n".join(lines)
 
 
@@ -164,6 +186,8 @@ def group_output(group: GroupResult) -> str:
     """The text of one group's result, for a Gradescope test's ``output``."""
     if group.passed:
         return f"passed ({group.cases} cases)"
+    if group.hidden:
+        return f"{hidden_summary(group)} ({HIDDEN_NOTE})\nhint: {group.failure.hint if group.failure else ''}"
     lines = [f"{group.failed} of {group.cases} cases fail"]
     if group.failure is not None:
         lines += [f"{key}: " + _indent(value, "  ") for key, value in failure_fields(group.failure)]

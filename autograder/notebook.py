@@ -89,6 +89,9 @@ def check(name: str, func: Callable | Mapping, seed: int | None = None) -> None:
     passed = all(g.passed for g in result.groups)
     verdict = "all public checks pass" if passed else "not yet"
     title = f"{name}: {verdict} ({sum(g.passed for g in result.groups)} of {len(result.groups)} groups)"
+    hidden = load().function_points(name) - result.max_score
+    if hidden:
+        title += f"; {hidden:g} more points in hidden groups are graded when you submit"
     _show(Report(result, title))
 
 

@@ -31,6 +31,10 @@ DTYPES = frozenset(
 )
 
 
+#: dtype -> its name, for the accepted dtypes (``dtype.name`` is a slow property).
+_DTYPE_NAMES = {np.dtype(name): name for name in DTYPES}
+
+
 @dataclass(frozen=True)
 class Opaque:
     """Something that is not plain data: described, never used."""
@@ -62,7 +66,7 @@ def to_plain(value: object, depth: int = 0):
     """
     kind = type(value)
     if kind is np.ndarray:
-        if value.dtype.name not in DTYPES:
+        if value.dtype not in _DTYPE_NAMES:
             return Opaque(f"a numpy.ndarray of dtype {value.dtype}")
         if value.size > MAX_ENTRIES:
             return Opaque(f"a numpy.ndarray of shape {value.shape} (too large)")
@@ -94,7 +98,7 @@ def _tagged(value):
         data = value.reshape(-1).tolist()
         if value.dtype.kind == "f" and not np.isfinite(value).all():
             data = [v if math.isfinite(v) else {"float": repr(v)} for v in data]
-        return {"nd": [value.dtype.name, list(value.shape), data]}
+        return {"nd": [_DTYPE_NAMES.get(value.dtype, "float64"), list(value.shape), data]}
     if isinstance(value, tuple):
         return {"tuple": [_tagged(v) for v in value]}
     if isinstance(value, list):
@@ -138,6 +142,12 @@ def _untagged(item, depth: int):
 def _array(body):
     try:
         dtype, shape, data = body
+        if dtype in DTYPES and type(shape) is list and type(data) is list and len(data) <= MAX_ENTRIES \
+                and all(type(n) is int for n in shape) and math.prod(shape) == len(data):
+            try:  # the common case: a flat list of numbers
+                return np.array(data, dtype=dtype).reshape(shape)
+            except (TypeError, ValueError, OverflowError):
+                pass  # tagged NaN, or not numbers: the careful way below
         if dtype not in DTYPES or not isinstance(shape, list) or not isinstance(data, list):
             raise ValueError
         if len(shape) > 8 or not all(isinstance(n, int) and not isinstance(n, bool) and 0 <= n <= MAX_ENTRIES for n in shape):

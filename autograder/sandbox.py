@@ -15,7 +15,7 @@ import os
 import subprocess
 import sys
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -118,13 +118,14 @@ class Worker:
             start_new_session=True,
         )
 
-    def request(self, message: dict) -> dict:
-        """Send ``message``; the reply.  Raises :class:`WorkerDied` if the worker is gone."""
+    def request(self, message: dict | str) -> dict:
+        """Send ``message`` (or its JSON text); the reply.  Raises :class:`WorkerDied` if the worker is gone."""
+        text = message if isinstance(message, str) else json.dumps(message, separators=(",", ":"))
         with self.lock:
             if self.process is None or self.process.poll() is not None:
                 self._start()
             try:
-                self.process.stdin.write((json.dumps(message) + "\n").encode())
+                self.process.stdin.write((text + "\n").encode())
                 self.process.stdin.flush()
                 line = self.process.stdout.readline()
             except (BrokenPipeError, OSError):
@@ -132,7 +133,14 @@ class Worker:
             if not line:
                 self.stop()
                 raise WorkerDied("the worker process ended")
-            return json.loads(line)
+            try:
+                reply = json.loads(line)
+            except ValueError:
+                reply = None
+            if not isinstance(reply, dict):
+                self.stop()
+                raise WorkerDied("the worker sent a damaged reply")
+            return reply
 
     def stop(self) -> None:
         if self.process is not None:
@@ -183,13 +191,9 @@ def outcome_of(reply: object) -> Outcome:
     )
 
 
-def tagged_args(case: Case):
-    """A case's inputs as JSON-ready plain data (made once per case: cases are shared by all submissions)."""
-    tagged = getattr(case, "_tagged_args", None)
-    if tagged is None:
-        tagged = plain.tag(tuple(case.args))
-        object.__setattr__(case, "_tagged_args", tagged)
-    return tagged
+def encode_cases(cases: Sequence[Case]) -> str:
+    """The JSON of a group's inputs: all that is sent to the student's process."""
+    return json.dumps([plain.tag(tuple(case.args)) for case in cases], separators=(",", ":"))
 
 
 class IsolatedRunner:
@@ -199,28 +203,31 @@ class IsolatedRunner:
     in-process runner's rule too.
     """
 
-    def __init__(self, worker: Worker, notebook: str, name: str, call_seconds: float) -> None:
+    def __init__(self, worker: Worker, notebook: str, name: str, call_seconds: float,
+                 encode: Callable[[Spec, Group, Sequence[Case]], str] | None = None) -> None:
         self.worker = worker
         self.notebook = notebook
         self.name = name
         self.call_seconds = call_seconds
         self.budget = Budget()
+        # the batch grader encodes each group's inputs once for the whole class
+        self.encode = encode or (lambda spec, group, cases: encode_cases(cases))
 
     def run(self, spec: Spec, group: Group, cases: Sequence[Case]) -> list[Outcome]:
         refusal = self.budget.refusal()
         if refusal:
             return [Outcome("skipped", error=refusal) for _ in cases]
-        request = {
+        head = {
             "op": "call",
             "notebook": self.notebook,
             "name": self.name,
             "kind": spec.kind,
-            "cases": [tagged_args(case) for case in cases],
             "time_limit": self.call_seconds,
             "mutation": group.checks_mutation,
         }
+        line = json.dumps(head, separators=(",", ":"))[:-1] + ',"cases":' + self.encode(spec, group, cases) + "}"
         try:
-            reply = self.worker.request(request)
+            reply = self.worker.request(line)
         except WorkerDied:
             return [Outcome("crashed", error="the grading process was killed") for _ in cases]
         outcomes = reply.get("outcomes") if isinstance(reply, dict) else None

@@ -112,6 +112,10 @@ DISPLACE_BODY = _spec("displace_body", fixed=False)
 
 
 def judge_value(case: Case, value, tol: float) -> Verdict:
+    if value is None:
+        return Verdict(False, f"{case.args[0]} is still None",
+                       "this is still the stub: compute the value in the exercise cell, in place of "
+                       "`raise NotImplementedError()`")
     result, verdict = transform(value, tol, case.args[0])
     if result is None:
         return verdict

@@ -1,0 +1,94 @@
+"""The instructor's loop with nbgrader 0.9.6, end to end, on a temporary course.
+
+Release, four submissions (the solutions, the bare release, two classic
+mistakes, one of which also prints to stderr and warns), ``nbgrader
+autograde``, the gradebook's scores (full, zero and the rubric's partial
+credit), ``nbgrader generate_feedback`` -- and the feedback must not reveal the
+hidden cases.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from autograder.release import ASSIGNMENT, ROOT
+from autograder.rubric import load
+from autograder.samples import LOG3_R33_ONLY, TRANS_INV_NO_MINUS, write_student
+
+NOISY_R33 = LOG3_R33_ONLY.replace(
+    '    R = np.asarray(R, dtype=float)\n',
+    '    R = np.asarray(R, dtype=float)\n    import sys, warnings\n'
+    '    print("debug: log3 called", file=sys.stderr)\n    warnings.warn("a student warning")\n', 1)
+
+
+@pytest.fixture(scope="module")
+def course(tmp_path_factory):
+    course = tmp_path_factory.mktemp("course")
+    shutil.copy(ROOT / "nbgrader_config.py", course)
+    shutil.copytree(ROOT / "solutions", course / "solutions")
+    env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"],
+               AUTOGRADER_SEED="7")
+    env.pop("MPLBACKEND", None)
+
+    def nbgrader(*args):
+        return subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course, env=env,
+                              capture_output=True, text=True, check=True)
+
+    nbgrader("generate_assignment", ASSIGNMENT, "--force")
+    students = {
+        "alice": {},  # the solutions
+        "bob": None,  # the bare release
+        "carol": {"log3": NOISY_R33},
+        "dave": {"trans_inv": TRANS_INV_NO_MINUS},
+    }
+    for student, edits in students.items():
+        write_student(course / "submitted" / student / ASSIGNMENT, edits)
+    (course / "students.csv").write_text("id\n" + "\n".join(students) + "\n")
+    nbgrader("db", "student", "import", "students.csv")
+    nbgrader("autograde", ASSIGNMENT)
+    nbgrader("export", "--to", "grades.csv")
+    nbgrader("generate_feedback", ASSIGNMENT)
+    with open(course / "grades.csv") as stream:
+        scores = {row["student_id"]: float(row["raw_score"]) for row in csv.DictReader(stream)}
+    return course, scores
+
+
+def test_the_solutions_get_full_marks_and_the_release_zero(course):
+    _, scores = course
+    assert scores["alice"] == load().total == 100
+    assert scores["bob"] == 0
+
+
+def test_classic_mistakes_get_the_rubrics_partial_credit(course):
+    _, scores = course
+    rubric = load()
+    pi_trap = rubric.weight("log3", "theta = pi about x").points + rubric.weight("log3", "theta = pi about y").points
+    hidden = rubric.weight("log3", "tiny theta").points + rubric.weight("log3", "theta just below pi").points
+    assert scores["carol"] == 100 - pi_trap - hidden  # the r33-only textbook also loses the hidden robustness groups
+    no_minus = sum(rubric.weight("trans_inv", g).points
+                   for g in ("slide examples", "random", "integer input", "lists and tuples"))
+    assert scores["dave"] == 100 - no_minus
+
+
+def test_stderr_and_warnings_from_student_code_do_not_zero_a_cell(course):
+    """carol's log3 prints to stderr and warns in every call; only the pi groups cost her."""
+    _, scores = course
+    assert scores["carol"] > 0
+
+
+def test_the_feedback_does_not_reveal_hidden_cases(course):
+    path, _ = course
+    for student in ("alice", "carol"):
+        pages = list((path / "feedback" / student / ASSIGNMENT).glob("*.html"))
+        assert len(pages) == 4
+        text = "\n".join(page.read_text() for page in pages)
+        assert "theta just below pi" in text  # the group is named ...
+        for secret in ("pi - 1e-08", "pi - 0.0001", ", 1e-12)", "Rot((", "1e-09)"):
+            assert secret not in text, f"{student}'s feedback shows a hidden case: {secret}"
