@@ -15,7 +15,8 @@ def test_check_prints_a_table_of_the_public_groups_and_never_raises(capsys):
     check("log3", slides.log3, seed=3)
     out = capsys.readouterr().out
     assert "log3: all public checks pass" in out and "seed 3" in out
-    assert "PASS  slide examples" in out and "hidden" not in out
+    assert "PASS  slide examples" in out and "(hidden)" not in out
+    assert "more points in hidden groups are graded when you submit" in out
 
 
 def test_check_explains_a_failure_with_input_expected_returned_and_hint(capsys):
