@@ -5,6 +5,7 @@ Verbs:
   release       write the rubric's points into solutions/, generate notebooks/ with nbgrader
   grade         grade submissions with the isolated grader (results.json, feedback.md, grades.csv)
   samples       write the sample submissions (the reference, classic mistakes, a hostile one)
+  gradescope    build the Gradescope autograder bundle (--out autograder.zip)
 """
 
 from __future__ import annotations
@@ -53,6 +54,11 @@ def parser() -> argparse.ArgumentParser:
     grade.add_argument("--quiet", action="store_true", help="no progress bar")
     grade.add_argument("--no-landlock", action="store_true", help=argparse.SUPPRESS)
     grade.set_defaults(run=lambda args: __import__("autograder.batch", fromlist=["main"]).main(args))
+    gradescope = verbs.add_parser("gradescope", help="build the Gradescope autograder bundle")
+    where = gradescope.add_mutually_exclusive_group(required=True)
+    where.add_argument("--out", metavar="ZIP", help="write the bundle here (autograder.zip)")
+    where.add_argument("--run", dest="run_root", metavar="ROOT", help=argparse.SUPPRESS)  # inside Gradescope
+    gradescope.set_defaults(run=lambda args: __import__("autograder.gradescope", fromlist=["main"]).main(args))
     samples = verbs.add_parser("samples", help="write the sample submissions into DIR")
     samples.add_argument("out", metavar="DIR")
     samples.set_defaults(run=lambda args: __import__("autograder.samples", fromlist=["main"]).main(args))

@@ -27,6 +27,11 @@ class Submission:
     notebooks: list[Path] = field(default_factory=list)
 
 
+def notebooks_under(folder: Path) -> list[Path]:
+    """Every notebook below ``folder``, at any depth (checkpoints left out)."""
+    return _notebooks_in(Path(folder), recursive=True)
+
+
 def _notebooks_in(folder: Path, recursive: bool) -> list[Path]:
     found = folder.rglob("*.ipynb") if recursive else folder.glob("*.ipynb")
     return sorted(p for p in found if ".ipynb_checkpoints" not in p.parts and p.is_file())
