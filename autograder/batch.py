@@ -297,4 +297,14 @@ def main(args) -> int:
     print(score_table(rows))
     print(f"\n{len(rows)} submissions graded in {elapsed:.1f} s (seed {seed}; {os.cpu_count()} cores, {args.jobs} jobs).")
     print(f"Feedback: {out}/<student>/feedback.md and results.json; the class: {out / 'grades.csv'}")
+    if args.gradebook:
+        from .gradebook import GradebookError, record
+
+        folders = {s.student: (s.notebooks[0].parent if s.notebooks else None) for s in submissions}
+        try:
+            count = record(Path(args.gradebook), rows, folders)
+        except GradebookError as error:
+            raise UsageError(f"the results are written, but not into the gradebook: {error}") from None
+        print(f"Gradebook: {count} students' scores written to {args.gradebook} "
+              "(see them with formgrader, `nbgrader export`, `nbgrader generate_feedback`)")
     return 0

@@ -52,6 +52,7 @@ def parser() -> argparse.ArgumentParser:
     grade.add_argument("--force", action="store_true", help="grade again students already graded in DIR")
     grade.add_argument("--rubric", help="a rubric TOML file (default: the kit's own)")
     grade.add_argument("--quiet", action="store_true", help="no progress bar")
+    grade.add_argument("--gradebook", metavar="DB", help="also write the scores into this nbgrader gradebook.db")
     grade.add_argument("--no-landlock", action="store_true", help=argparse.SUPPRESS)
     grade.set_defaults(run=lambda args: __import__("autograder.batch", fromlist=["main"]).main(args))
     gradescope = verbs.add_parser("gradescope", help="build the Gradescope autograder bundle")
