@@ -14,6 +14,11 @@ import numpy as np
 from .cases import PASS, Verdict
 from .outcome import describe
 
+# Bound once, when the grader is imported -- in a notebook that is the locked set-up cell, before any
+# student code -- so that a student's later `np.max = ...` or `np.linalg.norm = ...` does not reach
+# the judges.  (In the isolated grader the student's code runs in another process anyway.)
+_asarray, _abs, _max, _isfinite, _norm = np.asarray, np.abs, np.max, np.isfinite, np.linalg.norm
+
 
 def float_array(value, shape: tuple[int, ...], what: str = "the result") -> tuple[np.ndarray | None, Verdict]:
     """``(array, PASS)`` when ``value`` is a finite float ndarray of ``shape``, else ``(None, failure)``."""
@@ -30,7 +35,7 @@ def float_array(value, shape: tuple[int, ...], what: str = "the result") -> tupl
         )
     if value.shape != shape:
         return None, Verdict(False, f"{what} should have shape {shape}, got shape {value.shape}")
-    if not np.isfinite(value).all():
+    if not _isfinite(value).all():
         return None, Verdict(False, f"{what} holds NaN or infinity")
     return value, PASS
 
@@ -56,7 +61,7 @@ def pair(value, what: str) -> tuple[tuple | None, Verdict]:
 
 def distance(a, b) -> float:
     """``max |a - b|`` over all entries."""
-    return float(np.max(np.abs(np.asarray(a, dtype=float) - np.asarray(b, dtype=float))))
+    return float(_max(_abs(_asarray(a, dtype=float) - _asarray(b, dtype=float))))
 
 
 def within(a, b, tol: float, what: str = "the result", expected_name: str = "expected") -> Verdict:
@@ -69,9 +74,9 @@ def within(a, b, tol: float, what: str = "the result", expected_name: str = "exp
 
 def within_relative(a, b, rtol: float, what: str = "the result") -> Verdict:
     """PASS when ``|a - b| <= rtol |b|`` (Euclidean norms): for tiny values, where absolute error says nothing."""
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    scale = float(np.linalg.norm(b))
-    error = float(np.linalg.norm(a - b))
+    a, b = _asarray(a, dtype=float), _asarray(b, dtype=float)
+    scale = float(_norm(b))
+    error = float(_norm(a - b))
     if error <= rtol * scale:
         return PASS
     relative = error / scale if scale else math.inf

@@ -249,3 +249,20 @@ def test_results_follow_the_gradescope_schema(graded):
     hidden = [t for t in data["tests"] if t["visibility"] == "after_published"]
     assert {t["name"] for t in hidden} >= {"log3: theta just below pi", "exp3: tiny theta"}
     assert (out / "honest" / "feedback.md").read_text().startswith("# Feedback for honest")
+
+
+def test_graded_code_sees_a_scrubbed_environment_and_works_in_a_scratch_folder():
+    from autograder import plain
+    from autograder.sandbox import Worker
+
+    probe = ("import os, sys\n"
+             "def probe():\n"
+             "    return [float(len(os.environ)), float(os.environ.get('HOME') == os.getcwd()),\n"
+             "            float('site-packages' in os.getcwd() or str(os.getcwd()).startswith('/work')),\n"
+             "            float(any('rigidbody' in p or p.endswith('/lib') for p in sys.path if p))]\n")
+    with Worker(Limits()) as worker:
+        worker.request({"op": "load", "notebooks": {"a": [[1, probe]]}})
+        reply = worker.request({"op": "call", "notebook": "a", "name": "probe", "kind": "function",
+                                "cases": [plain.tag(())], "time_limit": 2, "mutation": False})
+    count, home_is_cwd, cwd_in_kit, kit_on_path = plain.untag(reply["outcomes"][0]["value"])
+    assert count <= 8 and home_is_cwd == 1.0 and cwd_in_kit == 0.0 and kit_on_path == 0.0

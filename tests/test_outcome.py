@@ -98,6 +98,7 @@ def test_monkeypatching_numpy_in_the_student_code_does_not_change_the_verdict(mo
     """The judges' comparisons do not go through np.allclose or np.testing."""
     monkeypatch.setattr(np, "allclose", lambda *a, **k: True)
     monkeypatch.setattr(np.testing, "assert_allclose", lambda *a, **k: None)
+    monkeypatch.setattr(np, "max", lambda *a, **k: 0.0)  # the judges' distance is bound before students run
     result = _grade(lambda R: np.zeros((3, 3)) + 1.0)
     assert [g.group for g in result.groups if g.passed] == ["input not modified"]  # it does not modify R
 

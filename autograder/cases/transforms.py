@@ -3,7 +3,9 @@
 rp_to_trans, trans_to_rp, trans_inv, to_homogeneous, from_homogeneous,
 transform_point.  A returned transform must have the bottom row
 ``[0, 0, 0, 1]`` exactly: every construction from the slides gives it
-exactly, a general matrix inverse does not.
+exactly (and so, it turns out, does ``np.linalg.inv`` of a transform, which
+is right by meaning and passes; the notebook explains why the structure is
+the better way).
 """
 
 from __future__ import annotations
@@ -153,8 +155,8 @@ def judge_trans_inv(case: Case, value, tol: float) -> Verdict:
     T_inv, verdict = transform(value, tol, "T^-1")
     if T_inv is None:
         if "bottom row" in verdict.reason:
-            return Verdict(False, verdict.reason, "use the structure of T, not a general matrix inverse: "
-                           "T^-1 = [[R^T, -R^T p], [0, 1]] (slide 'Properties of Transformation Matrices')")
+            return Verdict(False, verdict.reason, "build the inverse from R and p: T^-1 = [[R^T, -R^T p], [0, 1]], "
+                           "whose bottom row is exactly [0, 0, 0, 1] (slide 'Properties of Transformation Matrices')")
         return verdict
     verdict = within(T_inv @ T, np.eye(4), tol, "T^-1 T", "I")
     if verdict.ok:

@@ -16,39 +16,9 @@ to a few units of float64 epsilon:
 """
 
 from . import examples  # noqa: F401  (rb.examples.SLIDE: the slides' numbers)
-from .se3 import (
-    Rot,
-    Trans,
-    displace_body,
-    displace_fixed,
-    from_homogeneous,
-    is_transform,
-    rp_to_trans,
-    to_homogeneous,
-    trans_inv,
-    trans_to_rp,
-    transform_point,
-)
-from .so3 import axis_angle, exp3, exponential_coordinates, is_rotation, log3, rodrigues, skew, unskew
+from . import sampling  # noqa: F401  (rb.sampling: random and edge-case rotations)
+from . import se3, so3
+from .se3 import *  # noqa: F401,F403  (the flat namespace: rb.log3, rb.trans_inv, ...)
+from .so3 import *  # noqa: F401,F403
 
-__all__ = [
-    "skew",
-    "unskew",
-    "rodrigues",
-    "exp3",
-    "axis_angle",
-    "log3",
-    "exponential_coordinates",
-    "is_rotation",
-    "rp_to_trans",
-    "trans_to_rp",
-    "trans_inv",
-    "to_homogeneous",
-    "from_homogeneous",
-    "transform_point",
-    "displace_fixed",
-    "displace_body",
-    "Rot",
-    "Trans",
-    "is_transform",
-]
+__all__ = [*so3.__all__, *se3.__all__]
