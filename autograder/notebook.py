@@ -3,7 +3,9 @@
 ``check(name, func)`` runs the public groups of one function and shows a
 compact table -- group, pass or fail, and for a failure the simplest failing
 input, expected against returned and a hint.  It never raises, so a student
-can run it as often as they like.
+can run it as often as they like; it returns the points of the passing
+groups while some fail (nbgrader's Validate reads that number) and None
+once all pass.
 
 ``grade(name, func)`` runs every group, hidden ones included, shows the same
 report and returns the points as a number: the last expression of a grade
@@ -68,8 +70,12 @@ def _run(name: str, target, include_hidden: bool, seed: int | None) -> FunctionR
     return grade_spec(spec, InProcessRunner(target), load(), _seed(seed), include_hidden=include_hidden)
 
 
-def check(name: str, func: Callable | Mapping, seed: int | None = None) -> None:
+def check(name: str, func: Callable | Mapping, seed: int | None = None) -> float | None:
     """Check ``func`` (your ``name``) on the public groups of cases and show what passes.
+
+    Returns None when every public group passes, else the points of the groups
+    that pass: as a check cell's last expression that number is what
+    nbgrader's *Validate* button reads, so Validate fails until the checks pass.
 
     Parameters
     ----------
@@ -85,7 +91,7 @@ def check(name: str, func: Callable | Mapping, seed: int | None = None) -> None:
         result = _run(name, func, include_hidden=False, seed=seed)
     except (KeyError, RubricError) as error:
         print(f"check({name!r}, ...) could not run: {error}")
-        return
+        return 0.0
     passed = all(g.passed for g in result.groups)
     verdict = "all public checks pass" if passed else "not yet"
     title = f"{name}: {verdict} ({sum(g.passed for g in result.groups)} of {len(result.groups)} groups)"
@@ -93,6 +99,7 @@ def check(name: str, func: Callable | Mapping, seed: int | None = None) -> None:
     if hidden:
         title += f"; {hidden:g} more points in hidden groups are graded when you submit"
     _show(Report(result, title))
+    return None if passed else result.score
 
 
 def grade(name: str, func: Callable | Mapping, seed: int | None = None) -> float:

@@ -92,3 +92,14 @@ def test_the_feedback_does_not_reveal_hidden_cases(course):
         assert "theta just below pi" in text  # the group is named ...
         for secret in ("pi - 1e-08", "pi - 0.0001", ", 1e-12)", "Rot((", "1e-09)"):
             assert secret not in text, f"{student}'s feedback shows a hidden case: {secret}"
+
+
+@pytest.mark.parametrize("folder, verdict", [("notebooks", "VALIDATION FAILED"), ("solutions", "Success!")])
+def test_the_validate_button_fails_the_stubs_and_passes_the_solutions(folder, verdict, tmp_path):
+    notebook = tmp_path / "03_homogeneous_transforms.ipynb"
+    shutil.copy(ROOT / folder / ASSIGNMENT / notebook.name, notebook)
+    env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"])
+    env.pop("MPLBACKEND", None)
+    done = subprocess.run([sys.executable, "-m", "nbgrader", "validate", str(notebook)], cwd=tmp_path, env=env,
+                          capture_output=True, text=True)
+    assert verdict in done.stdout, done.stdout[-2000:]

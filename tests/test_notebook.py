@@ -12,7 +12,7 @@ from tests.implementations import slides
 
 
 def test_check_prints_a_table_of_the_public_groups_and_never_raises(capsys):
-    check("log3", slides.log3, seed=3)
+    assert check("log3", slides.log3, seed=3) is None
     out = capsys.readouterr().out
     assert "log3: all public checks pass" in out and "seed 3" in out
     assert "PASS  slide examples" in out and "(hidden)" not in out
@@ -29,8 +29,9 @@ def test_check_explains_a_failure_with_input_expected_returned_and_hint(capsys):
             else np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
         return slides.skew(w * theta)
 
-    check("log3", no_pi_branch, seed=3)
+    points = check("log3", no_pi_branch, seed=3)
     out = capsys.readouterr().out
+    assert isinstance(points, float) and 0 < points < load().function_points("log3")  # what Validate reads
     assert "FAIL  theta = pi about x" in out
     assert "R = Rot(x, pi)" in out and "expected:" in out and "returned:" in out
     assert "division by zero in 1 / sqrt(2 (1 + r33))" in out
