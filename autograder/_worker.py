@@ -524,7 +524,7 @@ class Child:
                     return ("crashed", self.exit_reason)
                 *complete, self.partial = (self.partial + chunk).split(b"\n")
                 self.lines.extend(complete)
-                if len(self.partial) > REPLY_LIMIT:
+                if len(self.partial) > REPLY_LIMIT or len(self.lines) > 100_000:
                     self.kill()
                     return ("crashed", "its reply was too large")
                 continue
@@ -732,6 +732,7 @@ def _call(notebook: Notebook, request: dict, raw_request: bytes) -> bytes:
         lines += [skipped] * (count - len(lines))
     else:
         cpu = _cpu_seconds(child.pid) - cpu_before
+        child.lines.clear()  # anything more the child wrote is not an answer to anything
         child.kill_strays()
     return b'{"outcomes":[' + b",".join(lines) + b'],"cpu":' + str(round(cpu, 3)).encode() + b"}"
 

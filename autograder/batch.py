@@ -26,7 +26,7 @@ from .cases import SPECS, Case, Group, Spec, group_rng
 from .engine import FunctionResult, fresh_seed, grade_spec
 from .results import SubmissionResult, grades_csv, read_results, write_atomically, write_submission
 from .rubric import Rubric
-from .sandbox import IsolatedRunner, Limits, MissingRunner, Worker, encode_cases
+from .sandbox import IsolatedRunner, Limits, MissingRunner, Worker, WorkerDied, encode_cases
 from .submissions import Submission
 
 #: Every name the grader asks a notebook about: the graded functions and values.
@@ -114,7 +114,11 @@ def grade_submission(submission: Submission, worker: Worker, rubric: Rubric, boo
         cells = {key: ipynb.required_cells(nb.cells, shipped, set(WANTED)) for key, nb in runnable.items()}
         worker.request({"op": "load", "notebooks": cells})
         for key, nb in runnable.items():
-            reply = worker.request({"op": "names", "notebook": key, "wanted": WANTED})
+            try:
+                reply = worker.request({"op": "names", "notebook": key, "wanted": WANTED})
+            except WorkerDied:
+                problems.append(f"`{nb.name}` killed the process grading it: none of its functions is graded")
+                continue
             names[key] = reply.get("names", {}) if isinstance(reply.get("names"), dict) else {}
             if reply.get("problem"):
                 problems.append(f"`{nb.name}` could not run: {reply['problem']}")
@@ -219,7 +223,7 @@ def grade_class(
         pending: queue.Queue[Submission] = queue.Queue()
         for submission in todo:
             pending.put(submission)
-        errors: list[BaseException] = []
+        failures: list[str] = []
 
         def serve() -> None:
             with Worker(limits) as worker:
@@ -230,8 +234,9 @@ def grade_class(
                         return
                     try:
                         write_submission(out, grade_submission(submission, worker, rubric, book, limits, shipped))
-                    except BaseException as error:  # noqa: BLE001 -- reported after the others finish
-                        errors.append(error)
+                    except Exception as error:  # noqa: BLE001 -- the others are graded; this one is retried next run
+                        failures.append(f"{submission.student}: {type(error).__name__}: {error}")
+                        worker.stop()
                     bar.step(submission.student)
 
         threads = [threading.Thread(target=serve, daemon=True) for _ in range(max(1, min(jobs, len(todo))))]
@@ -239,8 +244,8 @@ def grade_class(
             thread.start()
         for thread in threads:
             thread.join()
-        if errors:
-            raise errors[0]
+        for failure in failures:
+            print(f"not graded (a rerun tries again): {failure}", file=sys.stderr)
     rows = [(s.student, read_results(out / s.student / "results.json")) for s in submissions]
     rows = [(student, data) for student, data in rows if data is not None]
     write_atomically(out / "grades.csv", grades_csv(rows, list(SPECS)))

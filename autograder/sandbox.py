@@ -80,6 +80,7 @@ class Worker:
         self.abi = landlock_abi() if limits.landlock else 0
         self.lock = threading.Lock()
         self.process: subprocess.Popen | None = None
+        self.loaded = ""  # the last "load" request: sent again to a restarted worker
 
     @property
     def isolation(self) -> str:
@@ -119,28 +120,46 @@ class Worker:
         )
 
     def request(self, message: dict | str) -> dict:
-        """Send ``message`` (or its JSON text); the reply.  Raises :class:`WorkerDied` if the worker is gone."""
+        """Send ``message`` (or its JSON text); the reply.
+
+        A worker that died (graded code can kill it where Landlock does not
+        stop signals) is restarted, given the submission again, and asked once
+        more; :class:`WorkerDied` if it dies again.
+        """
         text = message if isinstance(message, str) else json.dumps(message, separators=(",", ":"))
         with self.lock:
-            if self.process is None or self.process.poll() is not None:
-                self._start()
+            if text.startswith('{"op":"load"'):
+                self.loaded = text
             try:
-                self.process.stdin.write((text + "\n").encode())
-                self.process.stdin.flush()
-                line = self.process.stdout.readline()
-            except (BrokenPipeError, OSError):
-                line = b""
-            if not line:
-                self.stop()
-                raise WorkerDied("the worker process ended")
-            try:
-                reply = json.loads(line)
-            except ValueError:
-                reply = None
-            if not isinstance(reply, dict):
-                self.stop()
-                raise WorkerDied("the worker sent a damaged reply")
-            return reply
+                return self._exchange(text)
+            except WorkerDied:
+                if text == self.loaded or not self.loaded:
+                    raise
+                self._exchange(self.loaded)
+                return self._exchange(text)
+
+    def _exchange(self, text: str) -> dict:
+        if self.process is None or self.process.poll() is not None:
+            self._start()
+            if self.loaded and text != self.loaded:
+                self._exchange(self.loaded)
+        try:
+            self.process.stdin.write((text + "\n").encode())
+            self.process.stdin.flush()
+            line = self.process.stdout.readline()
+        except (BrokenPipeError, OSError):
+            line = b""
+        if not line:
+            self.stop()
+            raise WorkerDied("the worker process ended")
+        try:
+            reply = json.loads(line)
+        except ValueError:
+            reply = None
+        if not isinstance(reply, dict):
+            self.stop()
+            raise WorkerDied("the worker sent a damaged reply")
+        return reply
 
     def stop(self) -> None:
         if self.process is not None:

@@ -266,3 +266,20 @@ def test_graded_code_sees_a_scrubbed_environment_and_works_in_a_scratch_folder()
                                 "cases": [plain.tag(())], "time_limit": 2, "mutation": False})
     count, home_is_cwd, cwd_in_kit, kit_on_path = plain.untag(reply["outcomes"][0]["value"])
     assert count <= 8 and home_is_cwd == 1.0 and cwd_in_kit == 0.0 and kit_on_path == 0.0
+
+
+def test_code_that_kills_the_worker_costs_its_notebook_only(tmp_path):
+    """Without Landlock a child can signal its worker: the worker is restarted, the rest is graded."""
+    folder = factory.complete(tmp_path / "class" / "killer")
+    nb = factory.load("02_matrix_logarithm")
+    factory.append_code(nb, "import os, signal\nos.kill(os.getppid(), signal.SIGKILL)\n", index=3)
+    factory.write(folder, "02_matrix_logarithm", nb)
+    factory.complete(tmp_path / "class" / "honest")
+    _, rows = grade_class(discover([str(tmp_path / "class")]), tmp_path / "out", RUBRIC, seed=1, jobs=1,
+                          limits=Limits(landlock=False), progress=False)
+    results = dict(rows)
+    assert function_scores(results["honest"]) == FULL
+    got = function_scores(results["killer"])
+    assert got["log3"] == got["axis_angle"] == 0
+    assert all(got[n] == FULL[n] for n in FULL if n not in ("log3", "axis_angle"))
+    assert "killed the process grading it" in results["killer"]["output"]
