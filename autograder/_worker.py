@@ -56,7 +56,7 @@ plain = importlib.util.module_from_spec(_spec)
 sys.modules[_spec.name] = plain
 _spec.loader.exec_module(plain)
 
-import numpy  # noqa: E402  (pre-imported once, inherited by every child)
+import numpy  # noqa: E402, F401  (pre-imported once, inherited by every child)
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
@@ -554,9 +554,9 @@ class Child:
         if self.dead:
             return
         try:
-            _, status, usage = os.wait4(self.pid, 0)
+            _, status = os.waitpid(self.pid, 0)
         except ChildProcessError:
-            status, usage = 0, None
+            status = 0
         self.dead = True
         LIVE_CHILDREN.discard(self.pid)
         if os.WIFSIGNALED(status):

@@ -203,11 +203,12 @@ def grade_class(
     rubric: Rubric,
     seed: int | None = None,
     jobs: int = 2,
-    limits: Limits = Limits(),
+    limits: Limits | None = None,
     force: bool = False,
     progress: bool = True,
 ) -> tuple[int, list[tuple[str, dict]]]:
     """Grade ``submissions`` into ``out``; the seed and ``(student, results.json)`` of every student."""
+    limits = limits or Limits()
     out.mkdir(parents=True, exist_ok=True)
     seed = run_seed(out, seed, force)
     todo = []

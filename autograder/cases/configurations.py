@@ -133,8 +133,6 @@ def _value_group(variable: str, expected, label: str, hint: str) -> Group:
 
 
 def _worked_numbers() -> Spec:
-    T_sb = _T_sb()
-    T_sc = rb.rp_to_trans(SLIDE.R_sc, SLIDE.p_sc)
     T_bc = rb.rp_to_trans(SLIDE.R_bc, SLIDE.p_bc)
     return Spec(
         "worked_numbers",
