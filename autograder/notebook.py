@@ -102,10 +102,18 @@ def check(name: str, func: Callable | Mapping, seed: int | None = None) -> float
     return None if passed else result.score
 
 
+def grade_groups(name: str, func: Callable | Mapping, seed: int | None = None) -> dict[str, float]:
+    """The points of every group of ``name`` (hidden ones included), by group name; nothing is shown."""
+    result = _run(name, func, include_hidden=True, seed=seed)
+    return {group.group: group.points for group in result.groups}
+
+
 def grade(name: str, func: Callable | Mapping, seed: int | None = None) -> float:
     """Grade ``func`` on every group (hidden ones too), show the report and return the points.
 
-    For nbgrader's grade cells: make this the cell's last expression.
+    For nbgrader's grade cells: make this the cell's last expression (nbgrader
+    reads the number as partial credit).  The report shows each group's
+    points; the cases of hidden groups are not shown.
     """
     try:
         result = _run(name, func, include_hidden=True, seed=seed)

@@ -81,3 +81,11 @@ def test_the_seed_comes_from_the_environment(monkeypatch, capsys):
     monkeypatch.setenv("AUTOGRADER_SEED", "1234")
     check("skew", slides.skew)
     assert "seed 1234" in capsys.readouterr().out
+
+
+def test_grade_groups_gives_the_points_of_every_group_hidden_ones_included():
+    from autograder.notebook import grade_groups
+
+    points = grade_groups("log3", slides.log3, seed=2)
+    assert points["theta just below pi"] == load().weight("log3", "theta just below pi").points
+    assert sum(points.values()) == load().function_points("log3")
