@@ -34,7 +34,7 @@ def test_check_explains_a_failure_with_input_expected_returned_and_hint(capsys):
     assert isinstance(points, float) and 0 < points < load().function_points("log3")  # what Validate reads
     assert "FAIL  theta = pi about x" in out
     assert "R = Rot(x, pi)" in out and "expected:" in out and "returned:" in out
-    assert "division by zero in 1 / sqrt(2 (1 + r33))" in out
+    assert "division by zero in 1 / sqrt(2 (1 + r33))" in out and "whose r_kk is largest" in out
 
 
 def test_check_with_a_bad_name_says_so(capsys):

@@ -48,8 +48,9 @@ def test_a_total_that_does_not_add_up_is_named(tmp_path):
 
 
 def test_a_missing_or_unknown_group_is_named(tmp_path):
-    text = _default_text().replace('"R = I" = 1\n"theta = pi about x" = 1\n"theta = pi about y" = 1\n"theta = pi about z" = 0.5\n"theta = pi about other axes" = 1\n"integer input" = 0.5\n"lists and tuples" = 0.5\n"input not modified" = 0.5\n# beyond the slides (hidden)',
-                                   '"R is I" = 1\n"theta = pi about x" = 1\n"theta = pi about y" = 1\n"theta = pi about z" = 0.5\n"theta = pi about other axes" = 1\n"integer input" = 0.5\n"lists and tuples" = 0.5\n"input not modified" = 0.5\n# beyond the slides (hidden)')
+    text = _default_text()
+    at = text.index("[log3]")
+    text = text[:at] + text[at:].replace('"R = I"', '"R is I"', 1)
     with pytest.raises(rubric.RubricError) as error:
         rubric.load(_write(tmp_path, text))
     assert '[log3] "R is I" is not a group of log3' in str(error.value)

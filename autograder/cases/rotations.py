@@ -126,7 +126,7 @@ def judge_unskew(case: Case, value, tol: float) -> Verdict:
         return verdict
     verdict = within(w, case.expected, tol)
     if not verdict.ok and distance(w, -case.expected) <= tol:
-        return Verdict(False, verdict.reason, "this is -omega: you read the entries above the diagonal; "
+        return Verdict(False, verdict.reason, "this is -omega: you read the transposed entries (W_23, W_31, W_12); "
                        "omega = (W_32, W_13, W_21) (1-based, slide 'Skew-symmetric Matrix')")
     return verdict
 
@@ -338,12 +338,19 @@ LOG_IDENTITY_HINT = (
     "return theta = 0 with any unit axis (log3: the zero matrix)"
 )
 LOG_PI_HINT = (
-    "tr R = -1 means theta = pi: sin(theta) = 0, so the general formula divides by zero; use "
-    "omega_hat = [r13, r23, 1 + r33] / sqrt(2 (1 + r33)) or one of the other two formulas of the slide"
+    "tr R = -1 means theta = pi: sin(theta) = 0, so the general formula divides by zero; use the slide's "
+    "formula whose r_kk is largest (omega_hat = [r13, r23, 1 + r33] / sqrt(2 (1 + r33)) when r33 is): it "
+    "never divides by zero"
 )
-LOG_R33_HINT = (
-    "division by zero in 1 / sqrt(2 (1 + r33)): when r33 = -1 (Rot(x, pi), Rot(y, pi)) use one of the "
-    "other two formulas, with 1 + r22 or 1 + r11"
+LOG_PI_X_HINT = (
+    "division by zero in 1 / sqrt(2 (1 + r33)): Rot(x, pi) = diag(1, -1, -1) has r33 = r22 = -1, so the "
+    "r33 and the r22 formulas both divide by zero; use the formula whose r_kk is largest (here r11: "
+    "omega_hat = [1 + r11, r21, r31] / sqrt(2 (1 + r11)))"
+)
+LOG_PI_Y_HINT = (
+    "division by zero in 1 / sqrt(2 (1 + r33)): Rot(y, pi) = diag(-1, 1, -1) has r33 = r11 = -1, so only "
+    "the r22 formula works; use the formula whose r_kk is largest (here omega_hat = [r12, 1 + r22, r32] / "
+    "sqrt(2 (1 + r22)))"
 )
 LOG_TINY_HINT = (
     "acos loses its digits near theta = 0 and theta = pi: cos(1e-9) rounds to 1, so acos gives 0; take "
@@ -427,8 +434,10 @@ def _rotation_of(omega_hat: np.ndarray, theta: float) -> np.ndarray:
 
 def _pi_hint(case: Case) -> str:
     R = case.truth["R"]
-    if abs(R[2, 2] + 1.0) < 1e-12:
-        return LOG_R33_HINT
+    if abs(R[2, 2] + 1.0) < 1e-12 and abs(R[1, 1] + 1.0) < 1e-12:
+        return LOG_PI_X_HINT
+    if abs(R[2, 2] + 1.0) < 1e-12 and abs(R[0, 0] + 1.0) < 1e-12:
+        return LOG_PI_Y_HINT
     return LOG_PI_HINT
 
 
@@ -515,8 +524,8 @@ def _log_groups(judge, judge_exact, what: str) -> tuple[Group, ...]:
         Group("slide examples", lambda rng: _log_slide(), judge, LOG_GENERAL_HINT, kind="slide"),
         Group("random", _log_random, judge, LOG_GENERAL_HINT, kind="random"),
         Group("R = I", _log_identity, judge, LOG_IDENTITY_HINT),
-        Group("theta = pi about x", _log_pi("x"), judge, LOG_R33_HINT),
-        Group("theta = pi about y", _log_pi("y"), judge, LOG_R33_HINT),
+        Group("theta = pi about x", _log_pi("x"), judge, LOG_PI_X_HINT),
+        Group("theta = pi about y", _log_pi("y"), judge, LOG_PI_Y_HINT),
         Group("theta = pi about z", _log_pi("z"), judge, LOG_PI_HINT),
         Group("theta = pi about other axes", _log_pi_other, judge, LOG_PI_HINT),
         integer_input(_log_integers, judge, "R"),

@@ -67,28 +67,40 @@ def jump_figure(omega_hat=(0.0, 0.0, 1.0)):
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
     left.plot(np.degrees(thetas), np.degrees(angles), color="tab:blue")
     left.plot(np.degrees(thetas), np.degrees(thetas), color="grey", linestyle=":", label="the angle turned")
-    left.set_title("the angle log3 returns")
-    left.set_xlabel("theta turned (deg)")
-    left.set_ylabel("theta returned (deg)")
+    left.set_title(r"the angle $\theta$ log3 returns")
+    left.set_xlabel(r"$\theta$ turned (deg)")
+    left.set_ylabel(r"$\theta$ returned (deg)")
     left.legend(loc="upper left")
     right.plot(np.degrees(thetas[1:]), along[1:], color="tab:red")
-    right.set_title("the axis log3 returns, along omega_hat")
-    right.set_xlabel("theta turned (deg)")
-    right.set_ylabel("omega_hat returned . omega_hat")
+    right.set_title(r"the axis log3 returns, along $\hat\omega$")
+    right.set_xlabel(r"$\theta$ turned (deg)")
+    right.set_ylabel(r"$\hat\omega_{\rm returned} \cdot \hat\omega$")
     right.set_ylim(-1.2, 1.2)
     for ax in (left, right):
         ax.axvline(180, color="black", linewidth=0.8, linestyle="--")
         ax.set_xticks([0, 90, 180, 270, 360])
-    fig.suptitle("Crossing theta = pi: the log jumps from (omega_hat, theta) to (-omega_hat, 2 pi - theta)")
+    fig.suptitle(r"Crossing $\theta = \pi$: the log jumps from $(\hat\omega, \theta)$ to $(-\hat\omega, 2\pi - \theta)$")
     fig.tight_layout()
     return fig
 
 
-def show_rotation_explorer(azimuth_deg: float = 30.0, elevation_deg: float = 35.0, theta_deg: float = 90.0) -> None:
-    """Show the static figure, then (where ipywidgets works) the sliders."""
+def show_rotation_explorer(
+    azimuth_deg: float = 30.0, elevation_deg: float = 35.0, theta_deg: float = 90.0, static: str = "jump"
+) -> None:
+    """Show a static figure, then (where ipywidgets works) the sliders.
+
+    ``static="jump"`` (notebook 2) draws :func:`jump_figure`, what the log
+    returns as theta crosses pi; ``static="frame"`` (notebook 1) draws the
+    rotated frame of the starting slider values.
+    """
     from IPython.display import display
 
-    display(jump_figure(unit_axis(math.radians(azimuth_deg), math.radians(elevation_deg))))
+    omega_hat = unit_axis(math.radians(azimuth_deg), math.radians(elevation_deg))
+    if static == "frame":
+        figure = draw(omega_hat, math.radians(theta_deg)).figure
+    else:
+        figure = jump_figure(omega_hat)
+    display(figure)
     plt.close("all")
     try:
         import ipywidgets as widgets
