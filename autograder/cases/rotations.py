@@ -227,7 +227,8 @@ RODRIGUES = Spec(
                          for name, a in (("x", E_X), ("y", E_Y), ("z", E_Z))]
             + [_rodrigues_case(f"Rot({_fmt_axis(a)}, pi)", a, math.pi) for a in sampling.random_unit_vectors(rng, 3)],
             judge_rotation_matrix,
-            "at theta = pi, Rot(omega_hat, pi) = I + 2 [omega_hat]^2 (slide 'Matrix Logarithm of Rotations', odd k)",
+            "at theta = pi, sin(theta) = 0 and 1 - cos(theta) = 2: Rot(omega_hat, pi) = I + 2 [omega_hat]^2 "
+            "(slide \"Rodrigues' formula\")",
         ),
         integer_input(lambda: [_rodrigues_case("Rot(z, 1 rad)", E_Z, 1.0), _rodrigues_case("Rot(x, 2 rad)", E_X, 2.0)],
                       judge_rotation_matrix, "omega_hat and theta"),

@@ -39,7 +39,7 @@ def describe(omega_hat: np.ndarray, theta: float) -> str:
         "R =",
         np.array2string(R + 0.0, precision=3, suppress_small=True),
         f"tr R = {np.trace(R):.4f} = 1 + 2 cos(theta)",
-        f"log3(R) gives omega_hat = {np.array2string(w + 0.0, precision=3, suppress_small=True)},  "
+        f"the logarithm gives omega_hat = {np.array2string(w + 0.0, precision=3, suppress_small=True)},  "
         f"theta = {math.degrees(t):.1f} deg",
     ]
     if theta > math.pi + 1e-9:
@@ -51,9 +51,9 @@ def describe(omega_hat: np.ndarray, theta: float) -> str:
 
 def draw(omega_hat: np.ndarray, theta: float, ax=None):
     """The fixed frame {s}, the rotated frame {b} = Rot(omega_hat, theta) and the axis with its angle."""
-    ax = plotting.new_axes(f"Rot(omega_hat, {math.degrees(theta):.0f} deg)", 1.4, ax)
+    ax = plotting.new_axes(rf"$\mathrm{{Rot}}(\hat\omega, {math.degrees(theta):.0f}^\circ)$: {{b}} turned from {{s}}", 1.4, ax)
     plotting.draw_frame(ax, np.eye(3), "s", alpha=0.35, linestyle="--")
-    plotting.draw_frame(ax, rodrigues(omega_hat, theta), "b")
+    plotting.draw_frame(ax, rodrigues(omega_hat, theta), "b", origin_label=False)
     plotting.draw_rotation_axis(ax, omega_hat, theta, length=1.3, radius=0.5)
     return ax
 
@@ -105,7 +105,7 @@ def show_rotation_explorer(
     try:
         import ipywidgets as widgets
     except ImportError:
-        print("(ipywidgets is not installed: the sliders are not available; the figure above shows the jump)")
+        print("(ipywidgets is not installed: the sliders are not available; the figure above is static)")
         return
     azimuth = widgets.FloatSlider(value=azimuth_deg, min=-180, max=180, step=5, description="azimuth")
     elevation = widgets.FloatSlider(value=elevation_deg, min=-90, max=90, step=5, description="elevation")

@@ -85,13 +85,15 @@ def draw_frame(
     colours: Sequence[str] = AXIS_COLOURS,
     alpha: float = 1.0,
     linestyle: str = "-",
+    origin_label: bool = True,
 ):
     """Draw frame ``T`` (4x4, or a 3x3 rotation at the origin) as three coloured arrows.
 
     The arrows are the columns of ``R`` -- the body axes ``x_hat_b, y_hat_b,
     z_hat_b`` written in the fixed frame (slide "Rigid-Body in 3D") --
     starting at ``p``; they are labelled ``x_label`` and so on, and the origin
-    ``{label}``.
+    ``{label}`` (unless ``origin_label`` is False: for a second frame at the
+    same origin, whose axis labels say which it is).
     """
     R, p = _frame_parts(T)
     for k, name in enumerate("xyz"):
@@ -99,7 +101,7 @@ def draw_frame(
         ax.quiver(*p, *axis, color=colours[k], arrow_length_ratio=0.12, alpha=alpha, linestyle=linestyle)
         if label:
             ax.text(*(p + 1.12 * axis), f"${name}_{{{label}}}$", color=colours[k], alpha=alpha)
-    if label:
+    if label and origin_label:
         ax.text(*(p - 0.12 * length), f"{{{label}}}", color="black", alpha=alpha)
     return ax
 
