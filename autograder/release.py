@@ -9,6 +9,7 @@ what nbgrader makes from ``solutions/``.
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -30,8 +31,26 @@ def grade_cells(notebook: nbformat.NotebookNode):
             yield cell, grade_id[len("check_"):]
 
 
+#: An exercise's title: "**Exercise 3 (9.5 points).**".
+TITLE = re.compile(r"\*\*Exercise (\d+) \(([\d.]+) points?\)\.\*\*")
+
+
+def exercise_titles(notebook: nbformat.NotebookNode):
+    """``(markdown cell, function)`` of each exercise title: the function is the next solution cell's."""
+    for index, cell in enumerate(notebook.cells):
+        if cell.cell_type == "markdown" and TITLE.search(cell.source):
+            for later in notebook.cells[index + 1:]:
+                meta = later.get("metadata", {}).get("nbgrader", {})
+                if meta.get("solution"):
+                    yield cell, meta.get("grade_id", "")
+                    break
+
+
 def sync_points(solutions: Path, rubric: Rubric) -> list[str]:
-    """Set every grade cell's points to its function's total in the rubric; the notebooks changed."""
+    """Set every grade cell's points, and every exercise title's, to the function's total in the rubric.
+
+    Returns the notebooks that changed.
+    """
     changed = []
     for path in sorted((solutions / ASSIGNMENT).glob("*.ipynb")):
         notebook = nbformat.read(path, as_version=4)
@@ -40,6 +59,13 @@ def sync_points(solutions: Path, rubric: Rubric) -> list[str]:
             points = rubric.function_points(function)
             if cell.metadata["nbgrader"].get("points") != points:
                 cell.metadata["nbgrader"]["points"] = points
+                dirty = True
+        for cell, function in exercise_titles(notebook):
+            points = rubric.function_points(function)
+            title = TITLE.search(cell.source)
+            wanted = f"**Exercise {title.group(1)} ({points:g} point{'' if points == 1 else 's'}).**"
+            if title.group(0) != wanted:
+                cell.source = cell.source.replace(title.group(0), wanted, 1)
                 dirty = True
         if dirty:
             nbformat.write(notebook, path)

@@ -85,6 +85,19 @@ def test_every_graded_function_has_its_stub_and_its_check_with_the_rubrics_point
         assert f'grade("{spec.name}", {target})' in hidden
 
 
+def test_every_exercise_title_states_the_rubrics_points():
+    from autograder.release import TITLE, exercise_titles
+
+    rubric = load()
+    seen = set()
+    for stem in STEMS:
+        for cell, function in exercise_titles(_node(notebook(SOLUTIONS, stem))):
+            points = float(TITLE.search(source(cell)).group(2))
+            assert points == rubric.function_points(function), f"{stem}: the title of {function} says {points}"
+            seen.add(function)
+    assert seen == set(SPECS)
+
+
 def _node(data: dict):
     import nbformat
 

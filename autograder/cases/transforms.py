@@ -128,7 +128,10 @@ def _trans_case(label, T) -> Case:
     return Case(label, (T,), rb.trans_to_rp(T))
 
 
-TRANS_TO_RP_HINT = "slide 'Homogeneous Transformation Matrices': R = T[:3, :3] and p = T[:3, 3]"
+TRANS_TO_RP_HINT = (
+    "slide 'Homogeneous Transformation Matrices': R is the top-left 3x3 block of T, p the first three "
+    "entries of its last column (a 1-D array of shape (3,))"
+)
 
 TRANS_TO_RP = Spec(
     "trans_to_rp",
@@ -307,7 +310,7 @@ FROM_HOMOGENEOUS = Spec(
 def judge_transform_point(case: Case, value, tol: float) -> Verdict:
     if type(value) is np.ndarray and value.shape == (4,):
         return Verdict(False, "the result should be a 3-D point of shape (3,), got shape (4,)",
-                       "T [x; 1] = [R x + p; 1]: drop the final 1, e.g. from_homogeneous(T @ to_homogeneous(x))")
+                       "T [x; 1] = [R x + p; 1] is a homogeneous point: the answer is its first three entries")
     verdict = judge_point(case, value, tol)
     if verdict.ok:
         return PASS
