@@ -91,7 +91,9 @@ def test_every_exercise_title_states_the_rubrics_points():
     rubric = load()
     seen = set()
     for stem in STEMS:
-        for cell, function in exercise_titles(_node(notebook(SOLUTIONS, stem))):
+        import nbformat
+
+        for cell, function in exercise_titles(nbformat.read(SOLUTIONS / f"{stem}.ipynb", as_version=4)):
             points = float(TITLE.search(source(cell)).group(2))
             assert points == rubric.function_points(function), f"{stem}: the title of {function} says {points}"
             seen.add(function)

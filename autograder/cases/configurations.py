@@ -119,13 +119,19 @@ def judge_value(case: Case, value, tol: float) -> Verdict:
     result, verdict = transform(value, tol, case.args[0])
     if result is None:
         return verdict
-    return within(result, case.expected, tol, case.args[0], "the slide's value")
+    verdict = within(result, case.expected, tol, case.args[0], "the slide's value")
+    swapped = case.truth.get("swapped")
+    if not verdict.ok and swapped is not None and distance(result, swapped[0]) <= tol:
+        return Verdict(False, verdict.reason, swapped[1])
+    return verdict
 
 
-def _value_group(variable: str, expected, label: str, hint: str) -> Group:
+def _value_group(variable: str, expected, label: str, hint: str, swapped=None) -> Group:
+    """One named value; ``swapped`` = (a wrong value, the hint that names that mistake)."""
+    truth = {"swapped": (np.asarray(swapped[0], dtype=float), swapped[1])} if swapped else {}
     return Group(
         variable,
-        lambda rng: [Case(label, (variable,), np.asarray(expected, dtype=float))],
+        lambda rng: [Case(label, (variable,), np.asarray(expected, dtype=float), truth)],
         judge_value,
         hint,
         kind="slide",
@@ -145,9 +151,13 @@ def _worked_numbers() -> Spec:
             _value_group("T_cb", rb.trans_inv(T_bc), "T_cb = T_bc^-1",
                          "slide 'Representing a Configuration': T_de = T_ed^-1, so T_cb = T_bc^-1"),
             _value_group("T_sb_fixed", SLIDE.T_sb_fixed, "T_sb' = T T_sb",
-                         "slide 'Displacing a Vector or a Frame in Fixed Frame': T_sb' = T T_sb"),
+                         "slide 'Displacing a Vector or a Frame in Fixed Frame': T_sb' = T T_sb",
+                         (SLIDE.T_sb_body, "this is T_sb T, the body-frame displacement: in the fixed frame T "
+                                           "multiplies from the left, T_sb' = T T_sb")),
             _value_group("T_sb_body", SLIDE.T_sb_body, "T_sb'' = T_sb T",
-                         "slide 'Displacing a Vector or a Frame in Body Frame': T_sb'' = T_sb T"),
+                         "slide 'Displacing a Vector or a Frame in Body Frame': T_sb'' = T_sb T",
+                         (SLIDE.T_sb_fixed, "this is T T_sb, the fixed-frame displacement: in the body frame T "
+                                            "multiplies from the right, T_sb'' = T_sb T")),
         ),
         kind="values",
     )
