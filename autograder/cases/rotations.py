@@ -505,7 +505,8 @@ def judge_log3(case: Case, value, tol: float) -> Verdict:
         return Verdict(False, verdict.reason, verdict.hint or _failure_hint(case))
     if distance(W, -W.T) > tol:
         return Verdict(False, "the result is not skew-symmetric (W^T != -W)",
-                       "log3 returns [omega_hat] theta, a skew-symmetric matrix: build it with skew(omega_hat * theta)")
+                       "log3 returns [omega_hat] theta, a skew-symmetric matrix: build it from the vector omega_hat * theta "
+                       "(notebook 2's hat(omega_hat * theta))")
     w = _vee(W)
     theta = float(np.linalg.norm(w))
     omega_hat = w / theta if theta > 0 else E_X
