@@ -190,15 +190,6 @@ class _PathBeneath(ctypes.Structure):
     _fields_ = [("allowed_access", ctypes.c_uint64), ("parent_fd", ctypes.c_int32)]
 
 
-def landlock_abi() -> int:
-    try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.syscall.restype = ctypes.c_long
-        return max(0, int(libc.syscall(_SYS_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(1))))
-    except (OSError, AttributeError):
-        return 0
-
-
 def landlock(read_only: list[str], read_write: list[str], abi: int) -> None:
     """Confine this process: read ``read_only`` trees, read and write ``read_write`` trees, nothing else.
 
@@ -569,6 +560,7 @@ class Child:
         elif os.WIFEXITED(status):
             self.exit_reason = f"the process exited with status {os.WEXITSTATUS(status)} (os._exit or sys.exit)"
         self.cleanup()
+        _sweep()  # what the dead child started is now an orphan of ours: it goes too
 
     def kill(self) -> None:
         strays = _descendants_and_orphans(self.pid)
@@ -676,10 +668,21 @@ class Notebook:
 NOTEBOOKS: dict[str, Notebook] = {}
 
 
+def _sweep() -> None:
+    """Kill every process below this worker that is not one of its live children (strays, orphans)."""
+    for pid in _descendants_and_orphans(os.getpid()):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    _reap_orphans()
+
+
 def _reset() -> None:
     for notebook in NOTEBOOKS.values():
         notebook.close()
     NOTEBOOKS.clear()
+    _sweep()
 
 
 def handle(request: dict, raw: bytes) -> dict | bytes:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .plain import MAX_DEPTH, MAX_ENTRIES, Opaque, to_plain  # noqa: F401 (re-exported)
+from .plain import Opaque, to_plain  # noqa: F401 (re-exported: the grader's plain data)
 
 
 def describe(value) -> str:

@@ -162,7 +162,15 @@ class Worker:
         return reply
 
     def stop(self) -> None:
+        """Ask the worker to quit (it kills what it started), then make sure it is gone."""
         if self.process is not None:
+            try:
+                if self.process.poll() is None:
+                    self.process.stdin.write(b'{"op":"quit"}\n')
+                    self.process.stdin.flush()
+                    self.process.wait(timeout=5)
+            except (OSError, subprocess.TimeoutExpired):
+                pass
             try:
                 self.process.kill()
                 self.process.wait(timeout=5)

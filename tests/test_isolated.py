@@ -46,8 +46,11 @@ HOSTILE = {
     "allocates-100gb": ("from_homogeneous", "import numpy as np\ndef from_homogeneous(xh):\n    big = np.ones(100 * 2**30 // 8)\n"
                                             "    return big[:2]\n"),
     "spawns": ("transform_point", "import subprocess, numpy as np\ndef transform_point(T, x):\n"
-                                  "    subprocess.Popen(['sleep', '300'], start_new_session=True)\n"
+                                  "    subprocess.Popen(['sleep', '304.2424'], start_new_session=True)\n"
                                   "    T = np.asarray(T, dtype=float)\n    return T[:3, :3] @ np.asarray(x, dtype=float) + T[:3, 3]\n"),
+    "spawns-then-exits": ("displace_body", "import os, subprocess\ndef displace_body(T_sb, T):\n"
+                                           "    subprocess.Popen(['sleep', '304.2424'], start_new_session=True)\n"
+                                           "    os._exit(3)\n"),
     "deletes-files": ("trans_to_rp", "import os, glob, shutil, numpy as np\n"
                                      "for path in glob.glob('*') + glob.glob('../*'):\n"
                                      "    try:\n        shutil.rmtree(path) if os.path.isdir(path) else os.remove(path)\n"
@@ -210,17 +213,23 @@ def test_a_deleted_cell_costs_its_function_and_a_duplicated_one_nothing(graded):
     assert all(got[n] == FULL[n] for n in FULL if n not in ("axis_angle", "log3"))
 
 
-def test_no_process_outlives_the_grading(graded):
-    time.sleep(0.5)
-    strays = []
+def _strays() -> list[str]:
+    found = []
     for entry in os.listdir("/proc"):
         if entry.isdigit():
             try:
-                if Path(f"/proc/{entry}/cmdline").read_bytes().split(b"\0")[:2] == [b"sleep", b"300"]:
-                    strays.append(entry)
+                if Path(f"/proc/{entry}/cmdline").read_bytes().split(b"\0")[:2] == [b"sleep", b"304.2424"]:
+                    found.append(entry)
             except OSError:
                 pass
-    assert strays == []
+    return found
+
+
+def test_no_process_outlives_the_grading(graded):
+    deadline = time.monotonic() + 3  # a killed process may take a moment to leave /proc
+    while _strays() and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert _strays() == []
 
 
 def test_files_outside_the_scratch_folder_are_untouched(graded):
