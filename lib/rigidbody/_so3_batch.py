@@ -20,6 +20,14 @@ So the kernels
 Validation is folded in: a chunk that holds NaN, infinity or a matrix that
 is not skew-symmetric (or not a rotation) fails one cheap global test per
 chunk, and only then is the chunk checked entry by entry for the message.
+
+Speed (``bench/bench_so3.py``; 2 shared cores): ``exp3`` of 100000 matrices
+takes about 5-6 ms against scipy's 3 ms.  Timed op by op, the two products
+with the selection and assembly matrices take about 40 % of it, ``np.sin``
+and ``np.cos`` of the half angle about 25 %, the two dozen elementwise ops
+the rest -- scipy's compiled loop spends about 30 ns a rotation in all.  Two
+threads (GIL contention on small ufunc calls) and a component-major output
+with one transposed copy were tried and were slower.
 """
 
 from __future__ import annotations
