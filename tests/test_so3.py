@@ -16,6 +16,7 @@ import rigidbody as rb
 from rigidbody import sampling
 
 rng = np.random.default_rng(7)
+EPS = 2.0**-52
 finite = st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False)
 vectors = arrays(np.float64, 3, elements=finite)
 ball = arrays(np.float64, 3, elements=st.floats(-1.8, 1.8))  # |w| < pi
@@ -79,12 +80,31 @@ def test_exp3_of_zero_is_exactly_identity():
     assert np.array_equal(rb.exp3(np.zeros((4, 2, 3, 3))), np.broadcast_to(np.eye(3), (4, 2, 3, 3)))
 
 
-def test_exp3_batched_equals_scalar_path_bit_for_bit():
-    W = rb.skew(np.concatenate([rng.standard_normal((3000, 3)) * 2, np.zeros((3, 3)), 1e-12 * rng.standard_normal((3, 3))]))
+def test_exp3_batched_and_scalar_paths_are_one_formula():
+    """Bit for bit wherever numpy's tan and the C library's agree on tan(theta / 2).
+
+    The batched kernel takes ``np.tan`` (vectorised, correctly rounded or one
+    ulp off), the scalar path ``math.tan``; everything else is the same
+    operations in the same order.
+    """
+    w = np.concatenate([rng.standard_normal((3000, 3)) * 2, np.zeros((3, 3)), 1e-12 * rng.standard_normal((3, 3))])
+    W = rb.skew(w)
     batched = rb.exp3(W)
-    assert np.array_equal(batched, np.array([rb.exp3(w) for w in W]))
+    single = np.array([rb.exp3(x) for x in W])
+    half = np.sqrt((w * w).sum(axis=1)) * 0.5
+    same_tan = np.tan(half) == np.array([math.tan(h) for h in half])
+    assert same_tan.mean() > 0.9  # the test is not vacuous
+    assert np.array_equal(batched[same_tan], single[same_tan])
+    assert np.abs(batched - single).max() <= 4 * EPS  # and close everywhere
     # chunk boundaries do not matter
     assert np.array_equal(rb.exp3(W[:8193]), batched[:8193])
+
+
+def test_exp3_of_an_overflowing_angle_is_a_clear_error():
+    for W in (rb.skew([1e200, 0, 0]), np.broadcast_to(rb.skew([0, 0, -1e160]), (2, 3, 3))):
+        with pytest.raises(ValueError, match=r"below 1e154 .* got 1e\+(200|160)"):
+            rb.exp3(W)
+    assert np.allclose(rb.exp3(rb.skew([1e150, 0, 0])) @ rb.exp3(rb.skew([-1e150, 0, 0])), np.eye(3))
 
 
 @given(arrays(np.float64, 3, elements=st.floats(-1, 1)), st.floats(-10, 10))
@@ -252,3 +272,36 @@ def test_scalar_outputs_are_writable_new_arrays():
         assert out.flags.writeable
         out[...] = 7.0  # does not touch any input
     assert np.array_equal(R, np.eye(3))
+
+
+@pytest.mark.parametrize("size", [1e-9, 1e-7, 5e-7, 9e-7, 3e-6])
+def test_batched_and_scalar_paths_accept_the_same_nearly_orthogonal_matrices(size):
+    """The batched kernels' cheap tests are sufficient ones: a matrix near the
+    tolerance that fails them is judged by the precise test, like the scalar path."""
+    from rigidbody import numerics
+
+    R = sampling.random_rotations(rng, 50)
+    R = R + size * rng.standard_normal(R.shape)
+    error = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-2, -1))
+    single_ok = []
+    for r in R:
+        try:
+            single_ok.append(rb.log3(r) is not None)
+        except ValueError:
+            single_ok.append(False)
+    np.testing.assert_array_equal(single_ok, error <= numerics.ROTATION_TOL)
+    good = R[error <= numerics.ROTATION_TOL]
+    if len(good):
+        np.testing.assert_array_equal(rb.log3(good), np.array([rb.log3(r) for r in good]))
+    if not all(single_ok):
+        with pytest.raises(ValueError, match=r"rotation matrix .* at index \(\d+,\)"):
+            rb.log3(R)
+    # skew-symmetric up to SKEW_TOL (relative to max(1, max|W|)) is accepted by both paths
+    W = rb.skew(rng.standard_normal((50, 3)))
+    W = W + size * 1e-3 * rng.standard_normal(W.shape)
+    asym = np.abs(W + np.swapaxes(W, -1, -2)).max(axis=(-2, -1)) / np.maximum(1, np.abs(W).max(axis=(-2, -1)))
+    if np.all(asym <= numerics.SKEW_TOL):
+        np.testing.assert_allclose(rb.exp3(W), np.array([rb.exp3(w) for w in W]), rtol=0, atol=1e-15)
+    else:
+        with pytest.raises(ValueError, match="skew-symmetric"):
+            rb.exp3(W)

@@ -7,27 +7,32 @@ So the kernels
 
 * work in chunks of ``CHUNK`` matrices, small enough that every temporary
   stays in the CPU's cache;
-* move a chunk into *component-major* layout (nine contiguous rows, one per
-  entry) with a single matrix product against a 0/1 selection matrix, and
-  back with a product against a 0/+-1/+-2 assembly matrix.  Each output of
-  those products has at most two non-zero terms, so BLAS computes it exactly
-  (sums of one term, or of two terms in either order, round the same way)
-  and the results are bit for bit those of the scalar paths in
-  :mod:`rigidbody.so3`;
-* do every other step as an elementwise ufunc on whole ``(k, CHUNK)`` blocks,
-  in the same order of operations as the scalar path.
+* move a chunk into *component-major* layout (one contiguous row per
+  quantity) with a single matrix product against a constant matrix of
+  coefficients 0, +-1/2 and +-1, and back with a product against one of
+  coefficients 0, +-1 and +-2.  Each such coefficient is a power of two, so
+  every product term is exact, and an output with at most two non-zero
+  terms is one correctly rounded sum whatever order BLAS adds in;
+* do every other step as an elementwise ufunc on whole ``(k, CHUNK)`` blocks;
+  a choice between two branches is a sum of both weighted by exact 0/1
+  factors (``np.copyto(..., where=...)`` is five times slower on a random
+  mask).
 
-Validation is folded in: a chunk that holds NaN, infinity or a matrix that
-is not skew-symmetric (or not a rotation) fails one cheap global test per
-chunk, and only then is the chunk checked entry by entry for the message.
+Validation is folded in: a chunk passes one cheap, *sufficient* test (a sum
+of squared residues, one ``np.dot``; NaN and infinity fail it too), and only
+a chunk that fails it is checked entry by entry by the caller, which raises
+the precise error or lets the chunk through.
 
-Speed (``bench/bench_so3.py``; 2 shared cores): ``exp3`` of 100000 matrices
-takes about 5-6 ms against scipy's 3 ms.  Timed op by op, the two products
-with the selection and assembly matrices take about 40 % of it, ``np.sin``
-and ``np.cos`` of the half angle about 25 %, the two dozen elementwise ops
-the rest -- scipy's compiled loop spends about 30 ns a rotation in all.  Two
-threads (GIL contention on small ufunc calls) and a component-major output
-with one transposed copy were tried and were slower.
+Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
+``log3`` about 9 ms against scipy's ``from_matrix(R).as_rotvec()`` 65-75 ms.
+``exp3`` about 3.2 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms:
+the two matrix products cost about 0.7 ms each (scipy's whole compiled loop
+spends about 29 ns a rotation), ``np.tan`` and ``np.sqrt`` about 0.3 ms
+together, the 25 elementwise passes the rest.  Tried and slower: two
+threads, a component-major output with one transposed copy, strided reads
+instead of the first product, an 8-column product plus one strided column,
+``np.sin`` and ``np.cos`` (libm, 6 ns an element each, where numpy's
+``np.tan`` is vectorised at 2 ns).
 """
 
 from __future__ import annotations
@@ -38,48 +43,22 @@ import numpy as np
 
 from . import numerics
 
-#: Matrices per chunk: 8192 keeps the working set (about 1 MB) in L2 cache.
+#: Matrices per chunk: 8192 keeps a chunk's temporaries (about 1.5 MB) in L2 cache.
 CHUNK = 8192
 
 
-def _selection(rows: list[list[int]]) -> np.ndarray:
-    """A ``(len(rows), 9)`` 0/1 matrix: row ``k`` sums the flat entries ``rows[k]``."""
-    select = np.zeros((len(rows), 9))
-    for k, entries in enumerate(rows):
-        select[k, entries] = 1.0
-    return select
+def _coefficients(rows: list[dict[int, float]]) -> np.ndarray:
+    """A ``(len(rows), 9)`` matrix: row ``k`` is ``sum(c * W.flat[j] for j, c in rows[k].items())``."""
+    matrix = np.zeros((len(rows), 9))
+    for k, terms in enumerate(rows):
+        for j, c in terms.items():
+            matrix[k, j] = c
+    return matrix
 
 
-# Flat index of entry (i, j) is 3 i + j.
-#: exp3 input rows: w = (W_21, W_02, W_10), then what must vanish for W to be
-#: skew: W_00, W_11, W_22, W_01 + W_10, W_02 + W_20, W_12 + W_21.
-_EXP3_IN = _selection([[7], [2], [3], [0], [4], [8], [1, 3], [2, 6], [5, 7]])
-
-#: exp3 output: R = assembly of the rows (d0, d1, d2, xy, xz, yz, xw, yw, zw),
-#: where d_i is a diagonal entry and R_01 = 2 xy - 2 zw, and so on.
-_EXP3_OUT = np.zeros((9, 9))
-_EXP3_OUT[0, 0] = _EXP3_OUT[1, 4] = _EXP3_OUT[2, 8] = 1.0
-for _entry, _plus, _minus in (
-    (1, 3, 8),  # R_01 = 2 (xy - zw)
-    (3, 3, -8),  # R_10 = 2 (xy + zw)
-    (2, 4, -7),  # R_02 = 2 (xz + yw)
-    (6, 4, 7),  # R_20 = 2 (xz - yw)
-    (5, 5, 6),  # R_12 = 2 (yz - xw)
-    (7, 5, -6),  # R_21 = 2 (yz + xw)
-):
-    _EXP3_OUT[_plus, _entry] = 2.0
-    if _minus > 0:
-        _EXP3_OUT[_minus, _entry] = -2.0
-    else:
-        _EXP3_OUT[-_minus, _entry] = 2.0
-
-#: log3 input: all nine entries, component-major.
-_LOG3_IN = np.eye(9)
-
-#: log3 output: [r] from r = (r_1, r_2, r_3) (the rows of ``skew``).
-_SKEW_OUT = np.zeros((3, 9))
-_SKEW_OUT[2, 1], _SKEW_OUT[1, 2], _SKEW_OUT[2, 3] = -1.0, 1.0, 1.0
-_SKEW_OUT[0, 5], _SKEW_OUT[1, 6], _SKEW_OUT[0, 7] = -1.0, -1.0, 1.0
+def _at(i: int, j: int) -> int:
+    """Flat index of entry ``(i, j)`` of a 3x3 matrix."""
+    return 3 * i + j
 
 
 def _chunks(n: int):
@@ -87,70 +66,139 @@ def _chunks(n: int):
         yield start, min(n, start + CHUNK)
 
 
+# --------------------------------------------------------------------------
+# exp3
+# --------------------------------------------------------------------------
+
+#: exp3 input rows: u = w / 2 = (W_21, W_02, W_10) / 2, then the six entries
+#: that vanish for a skew-symmetric W: W_00, W_11, W_22, W_01 + W_10,
+#: W_02 + W_20, W_12 + W_21.
+_EXP3_IN = _coefficients(
+    [{_at(2, 1): 0.5}, {_at(0, 2): 0.5}, {_at(1, 0): 0.5}]
+    + [{_at(0, 0): 1}, {_at(1, 1): 1}, {_at(2, 2): 1}]
+    + [{_at(0, 1): 1, _at(1, 0): 1}, {_at(0, 2): 1, _at(2, 0): 1}, {_at(1, 2): 1, _at(2, 1): 1}]
+)
+
+#: exp3 output: R from the features (1, g x^2, g y^2, g z^2, g x y, g x z,
+#: g y z, a x, a y, a z) of u = (x, y, z), where R = I + 2 g [u]^2 + 2 a [u]:
+#: R_00 = 1 - 2 g y^2 - 2 g z^2, R_01 = 2 g x y - 2 a z, and so on.
+_EXP3_OUT = np.zeros((10, 9))
+_EXP3_OUT[0, [_at(0, 0), _at(1, 1), _at(2, 2)]] = 1.0
+for _i, (_p, _q) in enumerate(((2, 3), (1, 3), (1, 2))):  # R_ii = 1 - 2 g (u_j^2 + u_k^2)
+    _EXP3_OUT[[_p, _q], _at(_i, _i)] = -2.0
+for (_i, _j), _product, _axis, _sign in (
+    ((0, 1), 4, 9, -1.0),  # R_01 = 2 g x y - 2 a z
+    ((1, 0), 4, 9, 1.0),  # R_10 = 2 g x y + 2 a z
+    ((0, 2), 5, 8, 1.0),  # R_02 = 2 g x z + 2 a y
+    ((2, 0), 5, 8, -1.0),  # R_20 = 2 g x z - 2 a y
+    ((1, 2), 6, 7, -1.0),  # R_12 = 2 g y z - 2 a x
+    ((2, 1), 6, 7, 1.0),  # R_21 = 2 g y z + 2 a x
+):
+    _EXP3_OUT[_product, _at(_i, _j)] = 2.0
+    _EXP3_OUT[_axis, _at(_i, _j)] = 2.0 * _sign
+
+
 def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndarray:
     """``exp3`` of the flattened matrices ``W9`` (shape ``(N, 9)``), as ``(N, 9)``.
 
-    Same formula and order of operations as ``so3._exp3_single``:
-    ``q0 = cos(theta/2)``, ``q = (sin(theta/2)/theta) w`` and
-    ``R = (q0^2 - |q|^2) I + 2 q q^T + 2 q0 [q]``.  ``on_invalid(start, stop)`` is
-    called on a chunk that fails the cheap validity test; it must raise if the
-    chunk is really invalid.
+    Rodrigues' formula ``R = I + (sin(theta) / theta) W + ((1 - cos(theta)) /
+    theta^2) W^2`` in the half vector ``u = w / 2``, ``h = |u| = theta / 2``,
+    through ``T = tan(h)`` alone (``sin(theta) = 2 T / (1 + T^2)``, ``1 -
+    cos(theta) = 2 T^2 / (1 + T^2)``)::
+
+        a = sin(theta) / theta   = T / ((1 + T^2) h)
+        g = sin^2(h) / h^2       = T^2 / ((1 + T^2) h^2)
+        R = I + 2 a [u] + 2 g [u]^2
+
+    the same formulas and order of operations as the scalar path of ``so3.exp3``.
+    ``on_invalid(start, stop)`` is called on a chunk that fails the cheap
+    test; it must raise if the chunk is really invalid.
     """
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
     rows = np.empty((9, width))
-    feature = np.empty((9, width))
-    scratch = np.empty((5, width))
-    tol = numerics.SKEW_TOL
+    features = np.empty((10, width))
+    features[0] = 1.0
+    tol2 = numerics.SKEW_TOL**2
+    mul, add, div = np.multiply, np.add, np.divide
     for start, stop in _chunks(n):
         m = stop - start
         g = rows[:, :m]
         with np.errstate(invalid="ignore"):  # 0 * inf in the product: caught just below
-            np.matmul(_EXP3_IN, W9[start:stop].T, out=g)
-        residue = g[3:]
-        if not (residue.max() <= tol and residue.min() >= -tol):  # NaN fails too
-            on_invalid(start, stop)
-        q = g[:3]  # w = (x, y, z) now, q = k w after the scaling below
-        x, y, z = q
-        f = feature[:, :m]
-        xx, yy, zz = f[0], f[1], f[2]  # scratch for the squares, overwritten by d_i later
-        theta, k, q0, ww, pair = (scratch[i, :m] for i in range(5))
-        np.multiply(x, x, out=xx)
-        np.multiply(y, y, out=yy)
-        np.multiply(z, z, out=zz)
-        np.add(xx, yy, out=theta)
-        theta += zz
-        np.sqrt(theta, out=theta)
-        np.multiply(theta, 0.5, out=k)
-        np.cos(k, out=q0)
-        np.sin(k, out=k)
-        with np.errstate(invalid="ignore"):
-            k /= theta
-        if not theta.all():  # W = 0: sin(theta/2)/theta -> 1/2
-            k[theta == 0.0] = 0.5
-        q *= k
-        np.multiply(q0, q0, out=ww)
-        # the three diagonal entries, in the scalar path's order:
-        # d_0 = (ww + xx) - (yy + zz), d_1 = (ww + yy) - (xx + zz), d_2 = (ww + zz) - (xx + yy)
-        sq = feature[6:9, :m]  # free until the products xw, yw, zw are written
-        np.multiply(q, q, out=sq)
-        qxx, qyy, qzz = sq
-        np.add(qyy, qzz, out=pair)
-        np.add(ww, qxx, out=f[0])
-        f[0] -= pair
-        np.add(qxx, qzz, out=pair)
-        np.add(ww, qyy, out=f[1])
-        f[1] -= pair
-        np.add(qxx, qyy, out=pair)
-        np.add(ww, qzz, out=f[2])
-        f[2] -= pair
-        np.multiply(x, y, out=f[3])  # xy, xz, yz (x, y, z are q's rows now)
-        np.multiply(x, z, out=f[4])
-        np.multiply(y, z, out=f[5])
-        np.multiply(q, q0, out=f[6:9])  # xw, yw, zw
-        np.matmul(f.T, _EXP3_OUT, out=out[start:stop])
+            np.matmul(_EXP3_IN, W9[start:stop].T, g)
+        residue = g[3:].ravel()
+        with np.errstate(over="ignore", invalid="ignore"):
+            if not np.dot(residue, residue) <= tol2:  # all |residue| <= SKEW_TOL; NaN fails too
+                on_invalid(start, stop)
+        # After the test the residue rows are scratch.
+        u = g[:3]
+        u0, u1, u2, h2, h, a, gam, D, Dh = g
+        f = features[:, :m]
+        sq = f[1:4]
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # caught below
+            mul(u, u, sq)
+            add(sq[0], sq[1], h2)
+            add(h2, sq[2], h2)  # h^2 = |u|^2
+            np.sqrt(h2, h)
+            np.tan(h, a)  # T, for now
+            mul(a, a, gam)  # T^2
+            add(gam, 1.0, D)
+            mul(D, h, Dh)
+            mul(D, h2, D)
+            div(a, Dh, a)
+            div(gam, D, gam)
+            if not np.isfinite(np.dot(a, a)):  # 0 / 0 where W = 0, NaN where |u|^2 overflowed
+                if np.isinf(h2).any():
+                    on_invalid(start, stop)
+                zero = h == 0.0  # the limits a = g = 1
+                a[zero] = 1.0
+                gam[zero] = 1.0
+        gx, gxz, gy = f[4], f[5], f[6]
+        mul(u0, gam, gx)
+        mul(u1, gam, gy)
+        mul(gy, u2, f[6])  # g y z
+        mul(gx, u2, gxz)  # g x z
+        mul(gx, u1, f[4])  # g x y
+        mul(sq, gam, sq)  # g x^2, g y^2, g z^2
+        mul(u, a, f[7:10])
+        np.matmul(f.T, _EXP3_OUT, out[start:stop])
     return out
+
+
+# --------------------------------------------------------------------------
+# log3
+# --------------------------------------------------------------------------
+
+_A01 = {_at(1, 0): 0.5, _at(0, 1): 0.5}
+_A02 = {_at(2, 0): 0.5, _at(0, 2): 0.5}
+_A12 = {_at(2, 1): 0.5, _at(1, 2): 0.5}
+
+#: log3 input rows (27):
+#:  0-4   the column c_0 = (r00, r10, r20) and again its first two entries,
+#:  5-9   the same for c_1, so that the rows 1-3 and 2-4 of each are its
+#:        entries rotated by one and by two (for the cross product),
+#:  10-12 the column c_2,
+#:  13-15 (R - R^T) / 2 as a vector: (r21 - r12, r02 - r20, r10 - r01) / 2,
+#:  16-17 (r00 + r11) / 2 and r22 / 2, so cos(theta) = (tr R - 1) / 2 is two sums,
+#:  18-26 the three columns of (R + R^T) / 2, one after the other.
+_LOG3_IN = _coefficients(
+    [{_at(i, 0): 1} for i in (0, 1, 2, 0, 1)]
+    + [{_at(i, 1): 1} for i in (0, 1, 2, 0, 1)]
+    + [{_at(i, 2): 1} for i in (0, 1, 2)]
+    + [
+        {_at(2, 1): 0.5, _at(1, 2): -0.5},
+        {_at(0, 2): 0.5, _at(2, 0): -0.5},
+        {_at(1, 0): 0.5, _at(0, 1): -0.5},
+    ]
+    + [{_at(0, 0): 0.5, _at(1, 1): 0.5}, {_at(2, 2): 0.5}]
+    + [{_at(0, 0): 1}, _A01, _A02, _A01, {_at(1, 1): 1}, _A12, _A02, _A12, {_at(2, 2): 1}]
+)
+
+#: log3 output: [r] from r = (r_1, r_2, r_3) (the rows of ``skew``).
+_SKEW_OUT = np.zeros((3, 9))
+_SKEW_OUT[2, 1], _SKEW_OUT[1, 2], _SKEW_OUT[2, 3] = -1.0, 1.0, 1.0
+_SKEW_OUT[0, 5], _SKEW_OUT[1, 6], _SKEW_OUT[0, 7] = -1.0, -1.0, 1.0
 
 
 def log3_many(
@@ -161,93 +209,114 @@ def log3_many(
     Returns ``(u, n, theta)`` of shapes ``(3, N)``, ``(N,)``, ``(N,)`` with
     ``omega_hat = u / n`` and ``omega_hat theta = u (theta / n)``: the same
     quantities, formulas, branches and order of operations as
-    ``so3._log3_single``.  ``on_invalid(start, stop)`` is called on a chunk that
-    fails the cheap rotation test (``R^T R = I``, ``det R > 0``); it must raise
-    if the chunk is really invalid.
+    ``so3._log3_single``, bit for bit.
+
+    The cheap test is that R is a right-handed orthonormal frame: its columns
+    ``c_0``, ``c_1`` have unit length and ``c_0 . c_1 = 0``, and ``c_2 = c_0 x
+    c_1``, each residue within ``ROTATION_TOL / 6`` (which bounds
+    ``max|R^T R - I|`` by ``ROTATION_TOL`` and makes ``det R > 0``).
+    ``on_invalid(start, stop)`` is called on a chunk that fails it; it must
+    raise if the chunk is really invalid.
     """
     n_total = len(R9)
     u_all = np.empty((3, n_total))
     n_all = np.empty(n_total)
     theta_all = np.empty(n_total)
     width = min(n_total, CHUNK)
-    rows = np.empty((9, width))
-    gram = np.empty((6, width))
-    work = np.empty((6, 3, width))
-    scratch = np.empty((4, width))
-    tol = numerics.ROTATION_TOL
+    rows = np.empty((27, width))
+    residues = np.empty((6, width))
+    scratch = np.empty((3, width))
+    v_rows = np.empty((3, width))
+    scalars = np.empty((5, width))
+    tol2 = (numerics.ROTATION_TOL / 6) ** 2
     threshold = numerics.LOG3_SYMMETRIC_BRANCH_COS
+    mul, add, sub, ge = np.multiply, np.add, np.subtract, np.greater_equal
     for start, stop in _chunks(n_total):
         m = stop - start
-        g = rows[:, :m]
+        G = rows[:, :m]
         with np.errstate(invalid="ignore"):  # 0 * inf in the product: caught below
-            np.matmul(_LOG3_IN, R9[start:stop].T, out=g)
-        r00, r01, r02, r10, r11, r12, r20, r21, r22 = g
-        columns = (g[0::3], g[1::3], g[2::3])  # each (3, m): the columns of R
-        prod, a, b, sym, diag, v = (work[i, :, :m] for i in range(6))
-        det, cos_theta, norm_v, dot = (scratch[i, :m] for i in range(4))
+            np.matmul(_LOG3_IN, R9[start:stop].T, G)
+        c0x, c1x, c2 = G[0:5], G[5:10], G[10:13]
+        c0, c1 = c0x[:3], c1x[:3]
+        res, tmp = residues[:, :m], scratch[:, :m]
 
-        # --- is it a rotation?  max|R^T R - I| <= tol and det R > 0
-        for k, (i, j) in enumerate(((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))):
-            np.multiply(columns[i], columns[j], out=prod)
-            np.add.reduce(prod, axis=0, out=gram[k, :m])
-        gram[:3, :m] -= 1.0
-        # det R = c0 . (c1 x c2), with c1 x c2 = (r11 r22 - r21 r12, r21 r02 - r01 r22, r01 r12 - r11 r02)
-        np.multiply(g[[4, 7, 1]], g[[8, 2, 5]], out=a)
-        np.multiply(g[[7, 1, 4]], g[[5, 8, 2]], out=b)
-        a -= b
-        a *= columns[0]
-        np.add.reduce(a, axis=0, out=det)
-        deviation = gram[:, :m]
-        if not (deviation.max() <= tol and deviation.min() >= -tol and det.min() > 0.0):  # NaN fails too
-            on_invalid(start, stop)
+        # --- is it a rotation?  |c0| = |c1| = 1, c0 . c1 = 0, c2 = c0 x c1
+        with np.errstate(invalid="ignore", over="ignore"):
+            for k, (p, q) in enumerate(((c0, c0), (c1, c1), (c0, c1))):
+                mul(p, q, tmp)
+                add(tmp[0], tmp[1], res[k])
+                add(res[k], tmp[2], res[k])
+            res[0:2] -= 1.0
+            cross = res[3:6]
+            mul(c0x[1:4], c1x[2:5], cross)  # (c0y c1z, c0z c1x, c0x c1y)
+            mul(c0x[2:5], c1x[1:4], tmp)  # (c0z c1y, c0x c1z, c0y c1x)
+            sub(cross, tmp, cross)
+            sub(cross, c2, cross)
+            flat = res.ravel()
+            if not np.dot(flat, flat) <= tol2:  # NaN fails too
+                on_invalid(start, stop)
 
         # --- (R - R^T) / 2 = sin(theta) [omega_hat];  tr R = 1 + 2 cos(theta)
-        u = u_all[:, start:stop]
-        np.subtract(g[[7, 2, 3]], g[[5, 6, 1]], out=u)
-        u *= 0.5
-        np.add(r00, r11, out=cos_theta)
-        cos_theta += r22
-        cos_theta -= 1.0
-        cos_theta *= 0.5
+        s = G[13:16]
+        cos_theta, general, w0, w1, w2 = (scalars[i, :m] for i in range(5))
+        add(G[16], G[17], cos_theta)
+        cos_theta -= 0.5
         norm = n_all[start:stop]
-        np.multiply(u, u, out=prod)
-        np.add(prod[0], prod[1], out=norm)
-        norm += prod[2]
-        np.sqrt(norm, out=norm)
-        np.arctan2(norm, cos_theta, out=theta_all[start:stop])
-
-        general = cos_theta >= threshold
-        identity = general & (norm == 0.0)
-        if identity.any():  # R = I: theta = 0, any axis
-            np.copyto(u, np.array([[1.0], [0.0], [0.0]]), where=identity)
-            norm[identity] = 1.0
-        if general.all():
+        mul(s, s, tmp)
+        add(tmp[0], tmp[1], norm)
+        add(norm, tmp[2], norm)
+        np.sqrt(norm, norm)
+        np.arctan2(norm, cos_theta, theta_all[start:stop])
+        u = u_all[:, start:stop]
+        ge(cos_theta, threshold, general, casting="unsafe")  # 1.0 on the general branch, else 0.0
+        if np.count_nonzero(norm) != m:
+            identity = (general == 1.0) & (norm == 0.0)
+            if identity.any():  # R = I: theta = 0, any axis
+                s[:, identity] = np.array([[1.0], [0.0], [0.0]])
+                norm[identity] = 1.0
+        if np.count_nonzero(general) == m:
+            np.copyto(u, s)
             continue
+
         # --- near theta = pi: the column of (R + R^T)/2 - cos(theta) I with the
         # largest diagonal entry (the first of equal ones), its sign from (R - R^T)
-        np.add(g[[3, 6, 7]], g[[1, 2, 5]], out=sym)
-        sym *= 0.5
-        a01, a02, a12 = sym
-        np.subtract(g[0::4], cos_theta, out=diag)  # rows 0, 4, 8: the diagonal
-        first = (r00 >= r11) & (r00 >= r22)
-        second = ~first & (r11 >= r22)
-        # column 2 unless second, column 1 unless first: (a02, a12, d2) -> (a01, d1, a12) -> (d0, a01, a02)
-        np.copyto(v[0], a02), np.copyto(v[1], a12), np.copyto(v[2], diag[2])
-        np.copyto(v[0], a01, where=second), np.copyto(v[1], diag[1], where=second)
-        np.copyto(v[2], a12, where=second)
-        np.copyto(v[0], diag[0], where=first), np.copyto(v[1], a01, where=first)
-        np.copyto(v[2], a02, where=first)
-        np.multiply(v, v, out=prod)
-        np.add(prod[0], prod[1], out=norm_v)
-        norm_v += prod[2]
-        np.sqrt(norm_v, out=norm_v)
-        np.multiply(v, u, out=prod)
-        np.add(prod[0], prod[1], out=dot)
-        dot += prod[2]
-        np.negative(norm_v, out=norm_v, where=dot < 0.0)
-        near_pi = ~general
-        np.copyto(u, v, where=near_pi)
-        np.copyto(norm, norm_v, where=near_pi)
+        columns = G[18:27]
+        sub(columns[0::4], cos_theta, columns[0::4])
+        r00, r11, r22 = c0[0], c1[1], c2[2]
+        ge(r00, r11, w0, casting="unsafe")
+        ge(r00, r22, w2, casting="unsafe")
+        mul(w0, w2, w0)  # column 0: r00 >= r11 and r00 >= r22
+        ge(r11, r22, w1, casting="unsafe")
+        sub(1.0, w0, w2)
+        mul(w1, w2, w1)  # column 1: not column 0 and r11 >= r22
+        sub(w2, w1, w2)  # column 2: neither
+        v = v_rows[:, :m]
+        mul(columns[0:3], w0, v)
+        mul(columns[3:6], w1, tmp)
+        add(v, tmp, v)
+        mul(columns[6:9], w2, tmp)
+        add(v, tmp, v)
+        norm_v, dot = w0, w1
+        mul(v, v, tmp)
+        add(tmp[0], tmp[1], norm_v)
+        add(norm_v, tmp[2], norm_v)
+        np.sqrt(norm_v, norm_v)
+        mul(v, s, tmp)
+        add(tmp[0], tmp[1], dot)
+        add(dot, tmp[2], dot)
+        np.less(dot, 0.0, w2, casting="unsafe")
+        mul(w2, -2.0, w2)
+        add(w2, 1.0, w2)  # -1 where the dot product is negative, else 1
+        mul(norm_v, w2, norm_v)
+        # u = s and n = |s| on the general branch, v and +-|v| near pi (exact: weights 0 and 1)
+        near_pi = w2
+        sub(1.0, general, near_pi)
+        mul(s, general, u)
+        mul(v, near_pi, v)
+        add(u, v, u)
+        mul(norm, general, norm)
+        mul(norm_v, near_pi, norm_v)
+        add(norm, norm_v, norm)
     return u_all, n_all, theta_all
 
 

@@ -10,8 +10,10 @@ Every function is batched: leading dimensions broadcast, and a single item
 works too.  ``exp3``, ``log3``, ``axis_angle`` and
 ``exponential_coordinates`` have a scalar path for one 3x3 matrix, written
 with :mod:`math` and many times faster on one item than the vectorised
-kernels of :mod:`rigidbody._so3_batch`; both evaluate the same formulas in
-the same order and agree bit for bit (``tests/test_so3.py``).
+kernels of :mod:`rigidbody._so3_batch`.  Both evaluate the same formulas in
+the same order: the logarithms agree bit for bit, and ``exp3`` does too
+except where numpy's vectorised ``tan`` and the C library's round
+``tan(theta / 2)`` differently in the last bit (``tests/test_so3.py``).
 
 Accuracy (``tests/test_accuracy.py``, against 50-digit arithmetic): within a
 few units of float64 epsilon of the exact answer everywhere, ``theta = 0``,
@@ -141,13 +143,30 @@ def _require_skew(W: np.ndarray, lead: tuple[int, ...], offset: int = 0) -> None
 def _explain_invalid_skew(W: np.ndarray, lead: tuple[int, ...] = (), offset: int = 0) -> None:
     """Raise the precise error for matrices that failed the cheap skew test.
 
-    The cheap test (in ``_exp3_single`` and ``_so3_batch.exp3_many``) is
+    The cheap test (in ``exp3``'s scalar path and ``_so3_batch.exp3_many``) is
     absolute, ``|W + W^T| <= SKEW_TOL``; the real one is relative to
-    ``max(1, max|W|)``, so a large ``W`` may pass here and return.
+    ``max(1, max|W|)``, so a large ``W`` may pass here and return.  A ``W``
+    whose ``||omega_hat theta||^2`` overflows float64 (entries beyond about
+    1e154) has no meaningful exponential and is refused.
     """
     W = W.reshape(-1, 3, 3)
     require_finite(W, "W", lead, offset)
     _require_skew(W, lead, offset)
+    w = np.stack([W[:, 2, 1], W[:, 0, 2], W[:, 1, 0]], axis=-1)
+    with np.errstate(over="ignore"):
+        square = (w * w).sum(axis=-1)
+    raise_at_first(
+        ~np.isfinite(square),
+        lead,
+        offset,
+        lambda k: _OVERFLOW.format(math.hypot(*w[k])),
+    )
+
+
+_OVERFLOW = (
+    "Expected `W` = [omega_hat] theta with ||omega_hat theta|| below 1e154 "
+    "(its square must be a finite float), got {:.3g}"
+)
 
 
 # --------------------------------------------------------------------------
@@ -247,18 +266,21 @@ def exp3(W: object) -> np.ndarray:
         exp: [omega_hat] theta in so(3)  ->  R in SO(3)
         e^([omega_hat] theta) = I + sin(theta) [omega_hat] + (1 - cos(theta)) [omega_hat]^2
 
-    Rodrigues' formula is evaluated through its half angle: with
-    ``w = omega_hat theta = unskew(W)``, ``theta = ||w||``,
-    ``q0 = cos(theta / 2)`` and ``q = (sin(theta / 2) / theta) w``, the
-    identities ``sin(theta) = 2 sin(theta/2) cos(theta/2)``,
-    ``1 - cos(theta) = 2 sin^2(theta/2)`` and ``[omega_hat]^2 =
-    omega_hat omega_hat^T - I`` turn it into::
+    Rodrigues' formula is evaluated through the tangent of the half angle
+    (the substitution ``T = tan(theta / 2)``, ``sin(theta) = 2 T / (1 +
+    T^2)``, ``1 - cos(theta) = 2 T^2 / (1 + T^2)``): with ``w = omega_hat
+    theta = unskew(W)``, ``u = w / 2`` and ``h = ||u|| = theta / 2``::
 
-        R = (q0^2 - |q|^2) I + 2 q q^T + 2 q0 [q]
+        a = sin(theta) / theta                = T / ((1 + T^2) h)
+        g = (1 - cos(theta)) / (theta^2 / 2)  = T^2 / ((1 + T^2) h^2)
+        R = I + 2 a [u] + 2 g [u]^2
 
-    which needs no axis (``W = 0`` gives ``I`` exactly, tiny ``theta`` keeps
-    every digit) and stays accurate to a few ulps at ``theta = pi``, where the
-    rounding of ``theta = ||w||`` is what limits the direct form.
+    which needs no axis (``W = 0`` gives ``I`` exactly, with the limits ``a =
+    g = 1``), keeps every digit for tiny ``theta`` and stays within a few ulps
+    at ``theta = pi`` (where ``T`` is huge but ``T / (1 + T^2)`` and ``T^2 /
+    (1 + T^2)`` are not).  One ``tan`` instead of a ``sin`` and a ``cos``:
+    numpy vectorises ``tan`` (about 2 ns an element here) and not the other
+    two (6 ns each), and the batched path is within scipy's compiled speed.
 
     Parameters
     ----------
@@ -286,64 +308,83 @@ def exp3(W: object) -> np.ndarray:
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    if not (type(W) is np.ndarray and W.shape == (3, 3) and W.dtype == np.float64):
+    if not (type(W) is _ndarray and W.shape == (3, 3) and W.dtype is _FLOAT64):
         W = as_float_array(W, "W", (3, 3), check_finite=False)
         if W.ndim != 2:
-            lead = W.shape[:-2]
-            W9 = np.ascontiguousarray(W).reshape(-1, 9)
-            R9 = _batch.exp3_many(
-                W9, lambda start, stop: _explain_invalid_skew(W9[start:stop], lead, start)
-            )
-            return R9.reshape(W.shape)
-    return _exp3_single(W)
+            return _exp3_many(W)
+    # One matrix: ``_so3_batch.exp3_many`` written with ``math`` (inline: a call
+    # costs 5 % here).  In ``w`` rather than ``u = w / 2``: the two differ by
+    # exact powers of two only, so every rounding is the batch kernel's (``c``
+    # here is its ``2 g / 4``, ``a`` its ``a``).
+    try:
+        w00, w01, w02, w10, w11, w12, w20, w21, w22 = _UNPACK9(W)
+    except (BufferError, TypeError, ValueError):  # not C-contiguous
+        w00, w01, w02, w10, w11, w12, w20, w21, w22 = W.ravel().tolist()
+    if w00 or w11 or w22 or w01 + w10 or w02 + w20 or w12 + w21:  # not exactly skew (NaN is true)
+        tol = numerics.SKEW_TOL
+        if not (
+            abs(w00) <= tol
+            and abs(w11) <= tol
+            and abs(w22) <= tol
+            and abs(w01 + w10) <= tol
+            and abs(w02 + w20) <= tol
+            and abs(w12 + w21) <= tol
+        ):  # NaN fails too
+            _explain_invalid_skew(W)
+    # w = (x, y, z) = (w21, w02, w10)
+    xx, yy, zz = w21 * w21, w02 * w02, w10 * w10
+    t = xx + yy + zz  # theta^2
+    if t == 0.0:  # W = 0: the limits a = 1 and c = 1/2
+        a, c = 1.0, 0.5
+    else:
+        h = _sqrt(t) * 0.5
+        try:
+            T = _tan(h)
+        except ValueError:  # h = inf: theta^2 overflowed
+            raise ValueError(_OVERFLOW.format(math.hypot(w21, w02, w10)) + ".") from None
+        T2 = T * T
+        D = T2 + 1.0
+        a = T / (D * h)  # sin(theta) / theta
+        c = 2.0 * (T2 / (D * t))  # (1 - cos(theta)) / theta^2
+    cx, cy = w21 * c, w02 * c
+    cxy, cxz, cyz = cx * w02, cx * w10, cy * w10
+    ax, ay, az = w21 * a, w02 * a, w10 * a
+    cxx, cyy, czz = xx * c, yy * c, zz * c
+    R = _empty((3, 3))
+    _PACK9_INTO(
+        R, 0,
+        1.0 - cyy - czz, cxy - az, cxz + ay,
+        cxy + az, 1.0 - cxx - czz, cyz - ax,
+        cxz - ay, cyz + ax, 1.0 - cxx - cyy,
+    )  # fmt: skip
+    return R
 
 
-def _exp3_single(W: np.ndarray) -> np.ndarray:
-    """The scalar path of :func:`exp3`: ``_so3_batch.exp3_many`` written with ``math``."""
-    w00, w01, w02, w10, w11, w12, w20, w21, w22 = W.ravel().tolist()
-    tol = numerics.SKEW_TOL
-    if not (
-        abs(w00) <= tol
-        and abs(w11) <= tol
-        and abs(w22) <= tol
-        and abs(w01 + w10) <= tol
-        and abs(w02 + w20) <= tol
-        and abs(w12 + w21) <= tol
-    ):  # NaN fails too
-        _explain_invalid_skew(W)
-    x, y, z = w21, w02, w10
-    theta = math.sqrt(x * x + y * y + z * z)
-    half = theta * 0.5
-    q0 = math.cos(half)
-    k = math.sin(half) / theta if theta != 0.0 else 0.5  # the limit at W = 0
-    qx, qy, qz = x * k, y * k, z * k
-    xx, yy, zz, ww = qx * qx, qy * qy, qz * qz, q0 * q0
-    xy, xz, yz = qx * qy, qx * qz, qy * qz
-    xw, yw, zw = qx * q0, qy * q0, qz * q0
-    return _matrix3(
-        (ww + xx) - (yy + zz),
-        2.0 * xy - 2.0 * zw,
-        2.0 * xz + 2.0 * yw,
-        2.0 * xy + 2.0 * zw,
-        (ww + yy) - (xx + zz),
-        2.0 * yz - 2.0 * xw,
-        2.0 * xz - 2.0 * yw,
-        2.0 * yz + 2.0 * xw,
-        (ww + zz) - (xx + yy),
-    )
+def _exp3_many(W: np.ndarray) -> np.ndarray:
+    """:func:`exp3` of a stack ``W`` (shape ``(..., 3, 3)``) by the vectorised kernel."""
+    lead = W.shape[:-2]
+    W9 = np.ascontiguousarray(W).reshape(-1, 9)
+    R9 = _batch.exp3_many(W9, lambda start, stop: _explain_invalid_skew(W9[start:stop], lead, start))
+    return R9.reshape(W.shape)
 
 
-_PACK9 = struct.Struct("9d").pack
+_NINE_FLOATS = struct.Struct("9d")
+_UNPACK9 = _NINE_FLOATS.unpack
+_PACK9_INTO = _NINE_FLOATS.pack_into
+_FLOAT64 = np.dtype(np.float64)
+_sqrt, _tan, _empty, _ndarray = math.sqrt, math.tan, np.empty, np.ndarray
 
 
 def _matrix3(*entries: float) -> np.ndarray:
     """A new, writable 3x3 float64 array of nine floats (row-major).
 
-    Packing the floats and viewing the bytes is about twice as fast as
+    ``np.empty`` and ``struct.pack_into`` take about a third of the time of
     ``np.array(entries).reshape(3, 3)``, and the scalar paths are measured in
     fractions of a microsecond (``bench/bench_so3.py``).
     """
-    return np.frombuffer(bytearray(_PACK9(*entries))).reshape(3, 3)
+    R = _empty((3, 3))
+    _PACK9_INTO(R, 0, *entries)
+    return R
 
 
 # --------------------------------------------------------------------------
@@ -587,7 +628,7 @@ def log3(R: object) -> np.ndarray:
            [ 0.,  0., -1.],
            [ 0.,  1.,  0.]])
     """
-    if not (type(R) is np.ndarray and R.shape == (3, 3) and R.dtype == np.float64):
+    if not (type(R) is _ndarray and R.shape == (3, 3) and R.dtype is _FLOAT64):
         R = as_float_array(R, "R", (3, 3), check_finite=False)
         if R.ndim != 2:
             u, n, theta = _log3_many(R)
