@@ -7,12 +7,13 @@ So the kernels
 
 * work in chunks of ``CHUNK`` matrices, small enough that every temporary
   stays in the CPU's cache;
-* move a chunk into *component-major* layout (one contiguous row per
-  quantity) with a single matrix product against a constant matrix of
-  coefficients 0, +-1/2 and +-1, and back with a product against one of
-  coefficients 0, +-1 and +-2.  Each such coefficient is a power of two, so
-  every product term is exact, and an output with at most two non-zero
-  terms is one correctly rounded sum whatever order BLAS adds in;
+* read a chunk's entries as strided columns, or gather them into
+  *component-major* layout (one contiguous row per quantity) with a single
+  matrix product against a constant matrix of coefficients 0, +-1/2 and
+  +-1, and write the result back with a product against one of coefficients
+  0, +-1 and +-2.  Each such coefficient is a power of two, so every
+  product term is exact, and an output with at most two non-zero terms is
+  one correctly rounded sum whatever order BLAS adds in;
 * do every other step as an elementwise ufunc on whole ``(k, CHUNK)`` blocks;
   a choice between two branches is a sum of both weighted by exact 0/1
   factors (``np.copyto(..., where=...)`` is five times slower on a random
@@ -24,15 +25,19 @@ a chunk that fails it is checked entry by entry by the caller, which raises
 the precise error or lets the chunk through.
 
 Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
-``log3`` about 9 ms against scipy's ``from_matrix(R).as_rotvec()`` 65-75 ms.
-``exp3`` about 3.2 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms:
-the two matrix products cost about 0.7 ms each (scipy's whole compiled loop
-spends about 29 ns a rotation), ``np.tan`` and ``np.sqrt`` about 0.3 ms
-together, the 25 elementwise passes the rest.  Tried and slower: two
-threads, a component-major output with one transposed copy, strided reads
-instead of the first product, an 8-column product plus one strided column,
-``np.sin`` and ``np.cos`` (libm, 6 ns an element each, where numpy's
-``np.tan`` is vectorised at 2 ns).
+``log3`` about 9 ms against scipy's ``from_matrix(R).as_rotvec()`` 65 ms.
+``exp3`` about 3.3 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms
+(and 3.7 ms in some runs): the output product costs about 0.8 ms (the
+interleaving of nine rows, which a transposed copy does no faster), reading
+and checking the input 0.4 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 23
+other elementwise passes about 0.06 ms each -- scipy's whole compiled loop
+spends about 29 ns a rotation.  Tried and slower: two threads (the GIL is
+held for every call's set-up), a component-major output with one
+transposed copy, ``np.sin`` and ``np.cos`` (the C library's, 6 ns an
+element each, where numpy's ``np.tan`` is vectorised at 2 ns), gathering the
+input with a product.  Tried and not kept: an 8-column product plus one
+strided column (1 % faster, a third way to round ``R_22``), ``c = k a``
+with ``k = T / theta`` (one pass fewer, but 5 eps near pi).
 """
 
 from __future__ import annotations
@@ -70,98 +75,101 @@ def _chunks(n: int):
 # exp3
 # --------------------------------------------------------------------------
 
-#: exp3 input rows: u = w / 2 = (W_21, W_02, W_10) / 2, then the six entries
-#: that vanish for a skew-symmetric W: W_00, W_11, W_22, W_01 + W_10,
-#: W_02 + W_20, W_12 + W_21.
-_EXP3_IN = _coefficients(
-    [{_at(2, 1): 0.5}, {_at(0, 2): 0.5}, {_at(1, 0): 0.5}]
-    + [{_at(0, 0): 1}, {_at(1, 1): 1}, {_at(2, 2): 1}]
-    + [{_at(0, 1): 1, _at(1, 0): 1}, {_at(0, 2): 1, _at(2, 0): 1}, {_at(1, 2): 1, _at(2, 1): 1}]
-)
-
-#: exp3 output: R from the features (1, g x^2, g y^2, g z^2, g x y, g x z,
-#: g y z, a x, a y, a z) of u = (x, y, z), where R = I + 2 g [u]^2 + 2 a [u]:
-#: R_00 = 1 - 2 g y^2 - 2 g z^2, R_01 = 2 g x y - 2 a z, and so on.
+#: exp3 output: R from the features (1, c x^2, c y^2, c z^2, c x y, c x z,
+#: c y z, a x, a y, a z) of w = (x, y, z), where R = I + a [w] + 2 c [w]^2:
+#: R_00 = 1 - 2 c y^2 - 2 c z^2, R_01 = 2 c x y - a z, and so on.
 _EXP3_OUT = np.zeros((10, 9))
 _EXP3_OUT[0, [_at(0, 0), _at(1, 1), _at(2, 2)]] = 1.0
-for _i, (_p, _q) in enumerate(((2, 3), (1, 3), (1, 2))):  # R_ii = 1 - 2 g (u_j^2 + u_k^2)
+for _i, (_p, _q) in enumerate(((2, 3), (1, 3), (1, 2))):  # R_ii = 1 - 2 c (w_j^2 + w_k^2)
     _EXP3_OUT[[_p, _q], _at(_i, _i)] = -2.0
 for (_i, _j), _product, _axis, _sign in (
-    ((0, 1), 4, 9, -1.0),  # R_01 = 2 g x y - 2 a z
-    ((1, 0), 4, 9, 1.0),  # R_10 = 2 g x y + 2 a z
-    ((0, 2), 5, 8, 1.0),  # R_02 = 2 g x z + 2 a y
-    ((2, 0), 5, 8, -1.0),  # R_20 = 2 g x z - 2 a y
-    ((1, 2), 6, 7, -1.0),  # R_12 = 2 g y z - 2 a x
-    ((2, 1), 6, 7, 1.0),  # R_21 = 2 g y z + 2 a x
+    ((0, 1), 4, 9, -1.0),  # R_01 = 2 c x y - a z
+    ((1, 0), 4, 9, 1.0),  # R_10 = 2 c x y + a z
+    ((0, 2), 5, 8, 1.0),  # R_02 = 2 c x z + a y
+    ((2, 0), 5, 8, -1.0),  # R_20 = 2 c x z - a y
+    ((1, 2), 6, 7, -1.0),  # R_12 = 2 c y z - a x
+    ((2, 1), 6, 7, 1.0),  # R_21 = 2 c y z + a x
 ):
     _EXP3_OUT[_product, _at(_i, _j)] = 2.0
-    _EXP3_OUT[_axis, _at(_i, _j)] = 2.0 * _sign
+    _EXP3_OUT[_axis, _at(_i, _j)] = _sign
 
 
 def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndarray:
-    """``exp3`` of the flattened matrices ``W9`` (shape ``(N, 9)``), as ``(N, 9)``.
+    """``exp3`` of the flattened matrices ``W9`` (shape ``(N, 9)``, C-contiguous), as ``(N, 9)``.
 
     Rodrigues' formula ``R = I + (sin(theta) / theta) W + ((1 - cos(theta)) /
-    theta^2) W^2`` in the half vector ``u = w / 2``, ``h = |u| = theta / 2``,
-    through ``T = tan(h)`` alone (``sin(theta) = 2 T / (1 + T^2)``, ``1 -
+    theta^2) W^2`` with ``w = (W_21, W_02, W_10)``, ``theta = |w|``, through
+    ``T = tan(theta / 2)`` alone (``sin(theta) = 2 T / (1 + T^2)``, ``1 -
     cos(theta) = 2 T^2 / (1 + T^2)``)::
 
-        a = sin(theta) / theta   = T / ((1 + T^2) h)
-        g = sin^2(h) / h^2       = T^2 / ((1 + T^2) h^2)
-        R = I + 2 a [u] + 2 g [u]^2
+        a = sin(theta) / theta               = T / ((1 + T^2) theta / 2)
+        c = (1 - cos(theta)) / (2 theta^2)   = T^2 / ((1 + T^2) theta^2)
+        R = I + a [w] + 2 c [w]^2
 
-    the same formulas and order of operations as the scalar path of ``so3.exp3``.
-    ``on_invalid(start, stop)`` is called on a chunk that fails the cheap
-    test; it must raise if the chunk is really invalid.
+    the same formulas and order of operations as the scalar path of
+    ``so3.exp3``.  The input is read in place (three strided columns are
+    as fast as a product that gathers them); ``on_invalid(start, stop)`` is
+    called on a chunk that fails the cheap test; it must raise if the chunk
+    is really invalid.
     """
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
-    rows = np.empty((9, width))
+    rows = np.empty((6, width))
     features = np.empty((10, width))
     features[0] = 1.0
     tol2 = numerics.SKEW_TOL**2
-    mul, add, div = np.multiply, np.add, np.divide
+    mul, add, div, dot = np.multiply, np.add, np.divide, np.dot
     for start, stop in _chunks(n):
         m = stop - start
+        W = W9[start:stop]
+        x, y, z = W[:, 7], W[:, 2], W[:, 3]  # w = (W_21, W_02, W_10)
         g = rows[:, :m]
-        with np.errstate(invalid="ignore"):  # 0 * inf in the product: caught just below
-            np.matmul(_EXP3_IN, W9[start:stop].T, g)
-        residue = g[3:].ravel()
+        # --- skew-symmetric?  W_12 + W_21, W_20 + W_02, W_01 + W_10 and the diagonal vanish
+        residue = g[:3]
         with np.errstate(over="ignore", invalid="ignore"):
-            if not np.dot(residue, residue) <= tol2:  # all |residue| <= SKEW_TOL; NaN fails too
-                on_invalid(start, stop)
-        # After the test the residue rows are scratch.
-        u = g[:3]
-        u0, u1, u2, h2, h, a, gam, D, Dh = g
+            add(W[:, 5], x, residue[0])
+            add(W[:, 6], y, residue[1])
+            add(W[:, 1], z, residue[2])
+            flat = residue.ravel()
+            d0, d1, d2 = W[:, 0], W[:, 4], W[:, 8]
+            if not dot(flat, flat) + dot(d0, d0) + dot(d1, d1) + dot(d2, d2) <= tol2:
+                on_invalid(start, stop)  # some |residue| > SKEW_TOL, or NaN
+        t, half, T, T2, D, Dt = g
         f = features[:, :m]
         sq = f[1:4]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # caught below
-            mul(u, u, sq)
-            add(sq[0], sq[1], h2)
-            add(h2, sq[2], h2)  # h^2 = |u|^2
-            np.sqrt(h2, h)
-            np.tan(h, a)  # T, for now
-            mul(a, a, gam)  # T^2
-            add(gam, 1.0, D)
-            mul(D, h, Dh)
-            mul(D, h2, D)
-            div(a, Dh, a)
-            div(gam, D, gam)
-            if not np.isfinite(np.dot(a, a)):  # 0 / 0 where W = 0, NaN where |u|^2 overflowed
-                if np.isinf(h2).any():
+            mul(x, x, sq[0])
+            mul(y, y, sq[1])
+            mul(z, z, sq[2])
+            add(sq[0], sq[1], t)
+            add(t, sq[2], t)  # theta^2
+            np.sqrt(t, half)
+            mul(half, 0.5, half)  # theta / 2
+            np.tan(half, T)
+            mul(T, T, T2)
+            add(T2, 1.0, D)
+            mul(D, t, Dt)
+            mul(D, half, D)
+            a, c = T, T2
+            div(T, D, a)
+            div(T2, Dt, c)
+            if not np.isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
+                if np.isinf(t).any():
                     on_invalid(start, stop)
-                zero = h == 0.0  # the limits a = g = 1
+                zero = t == 0.0  # the limits a = 1, c = 1/4
                 a[zero] = 1.0
-                gam[zero] = 1.0
-        gx, gxz, gy = f[4], f[5], f[6]
-        mul(u0, gam, gx)
-        mul(u1, gam, gy)
-        mul(gy, u2, f[6])  # g y z
-        mul(gx, u2, gxz)  # g x z
-        mul(gx, u1, f[4])  # g x y
-        mul(sq, gam, sq)  # g x^2, g y^2, g z^2
-        mul(u, a, f[7:10])
+                c[zero] = 0.25
+        cx, cy = f[4], f[6]
+        mul(x, c, cx)
+        mul(y, c, cy)
+        mul(cy, z, f[6])  # c y z
+        mul(cx, z, f[5])  # c x z
+        mul(cx, y, f[4])  # c x y
+        mul(sq, c, sq)  # c x^2, c y^2, c z^2
+        mul(x, a, f[7])
+        mul(y, a, f[8])
+        mul(z, a, f[9])
         np.matmul(f.T, _EXP3_OUT, out[start:stop])
     return out
 

@@ -266,21 +266,21 @@ def exp3(W: object) -> np.ndarray:
         exp: [omega_hat] theta in so(3)  ->  R in SO(3)
         e^([omega_hat] theta) = I + sin(theta) [omega_hat] + (1 - cos(theta)) [omega_hat]^2
 
-    Rodrigues' formula is evaluated through the tangent of the half angle
-    (the substitution ``T = tan(theta / 2)``, ``sin(theta) = 2 T / (1 +
-    T^2)``, ``1 - cos(theta) = 2 T^2 / (1 + T^2)``): with ``w = omega_hat
-    theta = unskew(W)``, ``u = w / 2`` and ``h = ||u|| = theta / 2``::
+    Rodrigues' formula is evaluated in ``W`` itself (``[omega_hat] =
+    W / theta``) and through the tangent of the half angle, ``T = tan(theta /
+    2)``, ``sin(theta) = 2 T / (1 + T^2)``, ``1 - cos(theta) = 2 T^2 / (1 +
+    T^2)``: with ``w = omega_hat theta = unskew(W)`` and ``theta = ||w||``::
 
-        a = sin(theta) / theta                = T / ((1 + T^2) h)
-        g = (1 - cos(theta)) / (theta^2 / 2)  = T^2 / ((1 + T^2) h^2)
-        R = I + 2 a [u] + 2 g [u]^2
+        a = sin(theta) / theta          = T / ((1 + T^2) theta / 2)
+        b = (1 - cos(theta)) / theta^2  = 2 T^2 / ((1 + T^2) theta^2)
+        R = I + a W + b W^2,   W^2 = w w^T - theta^2 I
 
     which needs no axis (``W = 0`` gives ``I`` exactly, with the limits ``a =
-    g = 1``), keeps every digit for tiny ``theta`` and stays within a few ulps
-    at ``theta = pi`` (where ``T`` is huge but ``T / (1 + T^2)`` and ``T^2 /
-    (1 + T^2)`` are not).  One ``tan`` instead of a ``sin`` and a ``cos``:
-    numpy vectorises ``tan`` (about 2 ns an element here) and not the other
-    two (6 ns each), and the batched path is within scipy's compiled speed.
+    1``, ``b = 1/2``), keeps every digit for tiny ``theta`` and stays within a
+    few ulps at ``theta = pi`` (where ``T`` is huge but ``T / (1 + T^2)`` and
+    ``T^2 / (1 + T^2)`` are not).  One ``tan`` instead of a ``sin`` and a
+    ``cos``: numpy vectorises ``tan`` (about 2 ns an element here) and not the
+    other two (6 ns each), which nearly halves the batched path's time.
 
     Parameters
     ----------
@@ -312,10 +312,8 @@ def exp3(W: object) -> np.ndarray:
         W = as_float_array(W, "W", (3, 3), check_finite=False)
         if W.ndim != 2:
             return _exp3_many(W)
-    # One matrix: ``_so3_batch.exp3_many`` written with ``math`` (inline: a call
-    # costs 5 % here).  In ``w`` rather than ``u = w / 2``: the two differ by
-    # exact powers of two only, so every rounding is the batch kernel's (``c``
-    # here is its ``2 g / 4``, ``a`` its ``a``).
+    # One matrix: ``_so3_batch.exp3_many`` written with ``math``, operation for
+    # operation (inline: a function call would cost 5 % here).
     try:
         w00, w01, w02, w10, w11, w12, w20, w21, w22 = _UNPACK9(W)
     except (BufferError, TypeError, ValueError):  # not C-contiguous
@@ -334,7 +332,7 @@ def exp3(W: object) -> np.ndarray:
     # w = (x, y, z) = (w21, w02, w10)
     xx, yy, zz = w21 * w21, w02 * w02, w10 * w10
     t = xx + yy + zz  # theta^2
-    if t == 0.0:  # W = 0: the limits a = 1 and c = 1/2
+    if t == 0.0:  # W = 0: the limits a = 1 and b = c = 1/2
         a, c = 1.0, 0.5
     else:
         h = _sqrt(t) * 0.5
@@ -345,7 +343,7 @@ def exp3(W: object) -> np.ndarray:
         T2 = T * T
         D = T2 + 1.0
         a = T / (D * h)  # sin(theta) / theta
-        c = 2.0 * (T2 / (D * t))  # (1 - cos(theta)) / theta^2
+        c = 2.0 * (T2 / (D * t))  # b = (1 - cos(theta)) / theta^2, the batch kernel's 2 c
     cx, cy = w21 * c, w02 * c
     cxy, cxz, cyz = cx * w02, cx * w10, cy * w10
     ax, ay, az = w21 * a, w02 * a, w10 * a
