@@ -29,8 +29,8 @@ Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
 ``exp3`` about 3.3 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms
 (and 3.7 ms in some runs): the output product costs about 0.8 ms (the
 interleaving of nine rows, which a transposed copy does no faster), reading
-and checking the input 0.4 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 23
-other elementwise passes about 0.06 ms each -- scipy's whole compiled loop
+and checking the input 0.55 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 21
+other elementwise passes about 0.075 ms each -- scipy's whole compiled loop
 spends about 29 ns a rotation.  Tried and slower: two threads (the GIL is
 held for every call's set-up), a component-major output with one
 transposed copy, ``np.sin`` and ``np.cos`` (the C library's, 6 ns an
@@ -75,6 +75,13 @@ def _chunks(n: int):
 # exp3
 # --------------------------------------------------------------------------
 
+#: exp3 input check: the six entries of each W that vanish when it is
+#: skew-symmetric (one product row per matrix: it reads the chunk once).
+_EXP3_RESIDUES = _coefficients(
+    [{_at(0, 0): 1}, {_at(1, 1): 1}, {_at(2, 2): 1}]
+    + [{_at(0, 1): 1, _at(1, 0): 1}, {_at(0, 2): 1, _at(2, 0): 1}, {_at(1, 2): 1, _at(2, 1): 1}]
+).T.copy()
+
 #: exp3 output: R from the features (1, c x^2, c y^2, c z^2, c x y, c x z,
 #: c y z, a x, a y, a z) of w = (x, y, z), where R = I + a [w] + 2 c [w]^2:
 #: R_00 = 1 - 2 c y^2 - 2 c z^2, R_01 = 2 c x y - a z, and so on.
@@ -107,15 +114,17 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
         R = I + a [w] + 2 c [w]^2
 
     the same formulas and order of operations as the scalar path of
-    ``so3.exp3``.  The input is read in place (three strided columns are
-    as fast as a product that gathers them); ``on_invalid(start, stop)`` is
-    called on a chunk that fails the cheap test; it must raise if the chunk
-    is really invalid.
+    ``so3.exp3``.  The chunk is checked by one product with the input as it
+    lies (``(m, 9) @ (9, 6)``, which also brings it into cache) and then read
+    in place as strided columns; ``on_invalid(start, stop)`` is called on a
+    chunk that fails the cheap test and must raise if the chunk is really
+    invalid.
     """
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
     rows = np.empty((6, width))
+    residues = np.empty((width, 6))
     features = np.empty((10, width))
     features[0] = 1.0
     tol2 = numerics.SKEW_TOL**2
@@ -125,15 +134,12 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
         W = W9[start:stop]
         x, y, z = W[:, 7], W[:, 2], W[:, 3]  # w = (W_21, W_02, W_10)
         g = rows[:, :m]
-        # --- skew-symmetric?  W_12 + W_21, W_20 + W_02, W_01 + W_10 and the diagonal vanish
-        residue = g[:3]
+        # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
+        residue = residues[:m]
         with np.errstate(over="ignore", invalid="ignore"):
-            add(W[:, 5], x, residue[0])
-            add(W[:, 6], y, residue[1])
-            add(W[:, 1], z, residue[2])
+            np.matmul(W, _EXP3_RESIDUES, residue)
             flat = residue.ravel()
-            d0, d1, d2 = W[:, 0], W[:, 4], W[:, 8]
-            if not dot(flat, flat) + dot(d0, d0) + dot(d1, d1) + dot(d2, d2) <= tol2:
+            if not dot(flat, flat) <= tol2:
                 on_invalid(start, stop)  # some |residue| > SKEW_TOL, or NaN
         t, half, T, T2, D, Dt = g
         f = features[:, :m]
