@@ -29,8 +29,8 @@ Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
 ``exp3`` about 3.3 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms
 (and 3.7 ms in some runs): the output product costs about 0.8 ms (the
 interleaving of nine rows, which a transposed copy does no faster), reading
-and checking the input 0.55 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 21
-other elementwise passes about 0.075 ms each -- scipy's whole compiled loop
+and checking the input 0.75 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 17
+other elementwise passes about 0.07 ms each -- scipy's whole compiled loop
 spends about 29 ns a rotation.  Tried and slower: two threads (the GIL is
 held for every call's set-up), a component-major output with one
 transposed copy, ``np.sin`` and ``np.cos`` (the C library's, 6 ns an
@@ -115,16 +115,16 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
 
     the same formulas and order of operations as the scalar path of
     ``so3.exp3``.  The chunk is checked by one product with the input as it
-    lies (``(m, 9) @ (9, 6)``, which also brings it into cache) and then read
-    in place as strided columns; ``on_invalid(start, stop)`` is called on a
-    chunk that fails the cheap test and must raise if the chunk is really
-    invalid.
+    lies (``(m, 9) @ (9, 6)``, which also brings it into cache), and ``w`` is
+    copied out of it; ``on_invalid(start, stop)`` is called on a chunk that
+    fails the cheap test and must raise if the chunk is really invalid.
     """
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
     rows = np.empty((6, width))
     residues = np.empty((width, 6))
+    w_rows = np.empty((3, width))
     features = np.empty((10, width))
     features[0] = 1.0
     tol2 = numerics.SKEW_TOL**2
@@ -132,7 +132,6 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     for start, stop in _chunks(n):
         m = stop - start
         W = W9[start:stop]
-        x, y, z = W[:, 7], W[:, 2], W[:, 3]  # w = (W_21, W_02, W_10)
         g = rows[:, :m]
         # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
         residue = residues[:m]
@@ -141,13 +140,16 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             flat = residue.ravel()
             if not dot(flat, flat) <= tol2:
                 on_invalid(start, stop)  # some |residue| > SKEW_TOL, or NaN
+        w = w_rows[:, :m]  # w = (W_21, W_02, W_10), gathered once (strided reads cost more)
+        x, y, z = w
+        np.copyto(x, W[:, 7])
+        np.copyto(y, W[:, 2])
+        np.copyto(z, W[:, 3])
         t, half, T, T2, D, Dt = g
         f = features[:, :m]
         sq = f[1:4]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # caught below
-            mul(x, x, sq[0])
-            mul(y, y, sq[1])
-            mul(z, z, sq[2])
+            mul(w, w, sq)
             add(sq[0], sq[1], t)
             add(t, sq[2], t)  # theta^2
             np.sqrt(t, half)
@@ -173,9 +175,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
         mul(cx, z, f[5])  # c x z
         mul(cx, y, f[4])  # c x y
         mul(sq, c, sq)  # c x^2, c y^2, c z^2
-        mul(x, a, f[7])
-        mul(y, a, f[8])
-        mul(z, a, f[9])
+        mul(w, a, f[7:10])
         np.matmul(f.T, _EXP3_OUT, out[start:stop])
     return out
 
