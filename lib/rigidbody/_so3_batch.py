@@ -29,7 +29,7 @@ Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
 ``exp3`` about 3.3 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms
 (and 3.7 ms in some runs): the output product costs about 0.8 ms (the
 interleaving of nine rows, which a transposed copy does no faster), reading
-and checking the input 0.75 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 17
+and checking the input 0.75 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 19
 other elementwise passes about 0.07 ms each -- scipy's whole compiled loop
 spends about 29 ns a rotation.  Tried and slower: two threads (the GIL is
 held for every call's set-up), a component-major output with one
@@ -82,13 +82,16 @@ _EXP3_RESIDUES = _coefficients(
     + [{_at(0, 1): 1, _at(1, 0): 1}, {_at(0, 2): 1, _at(2, 0): 1}, {_at(1, 2): 1, _at(2, 1): 1}]
 ).T.copy()
 
-#: exp3 output: R from the features (1, c x^2, c y^2, c z^2, c x y, c x z,
-#: c y z, a x, a y, a z) of w = (x, y, z), where R = I + a [w] + 2 c [w]^2:
-#: R_00 = 1 - 2 c y^2 - 2 c z^2, R_01 = 2 c x y - a z, and so on.
+#: exp3 output: R = I + a [w] + 2 c [w]^2 from the features (e_x, e_y, c y^2,
+#: c z^2, c x y, c x z, c y z, a x, a y, a z) of w = (x, y, z), where
+#: e_i = 1/2 - c w_i^2: R_00 = 2 e_y - 2 c z^2 = (1 - 2 c y^2) - 2 c z^2,
+#: R_01 = 2 c x y - a z, and so on -- two terms at most, so the order in
+#: which BLAS adds cannot matter, and the diagonal is rounded as the scalar
+#: path's ``(1 - 2 c y^2) - 2 c z^2``.
 _EXP3_OUT = np.zeros((10, 9))
-_EXP3_OUT[0, [_at(0, 0), _at(1, 1), _at(2, 2)]] = 1.0
-for _i, (_p, _q) in enumerate(((2, 3), (1, 3), (1, 2))):  # R_ii = 1 - 2 c (w_j^2 + w_k^2)
-    _EXP3_OUT[[_p, _q], _at(_i, _i)] = -2.0
+for _i, (_e, _square) in enumerate(((1, 3), (0, 3), (0, 2))):  # R_00, R_11, R_22
+    _EXP3_OUT[_e, _at(_i, _i)] = 2.0
+    _EXP3_OUT[_square, _at(_i, _i)] = -2.0
 for (_i, _j), _product, _axis, _sign in (
     ((0, 1), 4, 9, -1.0),  # R_01 = 2 c x y - a z
     ((1, 0), 4, 9, 1.0),  # R_10 = 2 c x y + a z
@@ -125,8 +128,8 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     rows = np.empty((6, width))
     residues = np.empty((width, 6))
     w_rows = np.empty((3, width))
+    squares = np.empty((3, width))
     features = np.empty((10, width))
-    features[0] = 1.0
     tol2 = numerics.SKEW_TOL**2
     mul, add, div, dot = np.multiply, np.add, np.divide, np.dot
     for start, stop in _chunks(n):
@@ -147,7 +150,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
         np.copyto(z, W[:, 3])
         t, half, T, T2, D, Dt = g
         f = features[:, :m]
-        sq = f[1:4]
+        sq = squares[:, :m]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # caught below
             mul(w, w, sq)
             add(sq[0], sq[1], t)
@@ -174,7 +177,10 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
         mul(cy, z, f[6])  # c y z
         mul(cx, z, f[5])  # c x z
         mul(cx, y, f[4])  # c x y
-        mul(sq, c, sq)  # c x^2, c y^2, c z^2
+        mul(sq[1:3], c, f[2:4])  # c y^2, c z^2
+        mul(sq[0], c, sq[0])  # c x^2
+        np.subtract(0.5, sq[0], f[0])  # e_x
+        np.subtract(0.5, f[2], f[1])  # e_y
         mul(w, a, f[7:10])
         np.matmul(f.T, _EXP3_OUT, out[start:stop])
     return out
