@@ -48,7 +48,8 @@ import numpy as np
 
 from . import numerics
 
-#: Matrices per chunk: 8192 keeps a chunk's temporaries (about 1.5 MB) in L2 cache.
+#: Matrices per chunk: 8192 keeps a chunk and its temporaries (about 2 MB) in L2
+#: cache; 4096 and 16384 measure no faster.
 CHUNK = 8192
 
 
