@@ -28,16 +28,18 @@ Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
 ``log3`` about 9 ms against scipy's ``from_matrix(R).as_rotvec()`` 65 ms.
 ``exp3`` about 3.3 ms against scipy's ``from_rotvec(w).as_matrix()`` 2.9 ms
 (and 3.7 ms in some runs): the output product costs about 0.8 ms (the
-interleaving of nine rows, which a transposed copy does no faster), reading
-and checking the input 0.75 ms, ``np.tan`` and ``np.sqrt`` 0.3 ms, the 19
-other elementwise passes about 0.07 ms each -- scipy's whole compiled loop
-spends about 29 ns a rotation.  Tried and slower: two threads (the GIL is
-held for every call's set-up), a component-major output with one
-transposed copy, ``np.sin`` and ``np.cos`` (the C library's, 6 ns an
-element each, where numpy's ``np.tan`` is vectorised at 2 ns), gathering the
-input with a product.  Tried and not kept: an 8-column product plus one
-strided column (1 % faster, a third way to round ``R_22``), ``c = k a``
-with ``k = T / theta`` (one pass fewer, but 5 eps near pi).
+interleaving of nine rows, which a transposed copy does no faster);
+reading, checking and gathering the input 0.75 ms; ``np.tan`` and
+``np.sqrt`` 0.3 ms; two dozen other elementwise passes about 0.07 ms each.
+scipy's whole compiled loop spends about 29 ns a rotation.  Tried and
+slower: two threads (the GIL is held for every call's set-up), a
+component-major output with one transposed copy, ``np.sin`` and ``np.cos``
+(the C library's, 6 ns an element each, where numpy's ``np.tan`` is
+vectorised at 2 ns), gathering the input with a ``(9, 9) @ (9, m)``
+product, reading it as strided columns in every pass.  Tried and not kept:
+an 8-column product plus one strided column (1 % faster, a third way to
+round ``R_22``), ``c = k a`` with ``k = T / theta`` (one pass fewer, but
+5 eps near pi).
 """
 
 from __future__ import annotations
