@@ -97,7 +97,14 @@ def test_exp3_batched_and_scalar_paths_are_one_formula():
     assert np.array_equal(batched[same_tan], single[same_tan])
     assert np.abs(batched - single).max() <= 4 * EPS  # and close everywhere
     # chunk boundaries do not matter
-    assert np.array_equal(rb.exp3(W[:8193]), batched[:8193])
+    from rigidbody._so3_batch import CHUNK
+
+    big = np.concatenate([W] * (CHUNK // len(W) + 2))
+    assert len(big) > CHUNK + 1
+    whole = rb.exp3(big)
+    for k in (CHUNK - 1, CHUNK, CHUNK + 1):
+        assert np.array_equal(rb.exp3(big[:k]), whole[:k])
+        assert np.array_equal(rb.exp3(big[k:]), whole[k:])
 
 
 def test_exp3_of_an_overflowing_angle_is_a_clear_error():
@@ -167,6 +174,15 @@ def test_log3_batched_equals_scalar_path_bit_for_bit():
     singles = [rb.axis_angle(r) for r in R]
     assert np.array_equal(omega_hat, np.array([s[0] for s in singles]))
     assert np.array_equal(theta, np.array([s[1] for s in singles]))
+    # chunk boundaries, and chunks without a rotation near pi, do not matter
+    from rigidbody._so3_batch import CHUNK
+
+    small = rb.exp3(rb.skew(0.1 * rng.standard_normal((CHUNK + 3, 3))))
+    big = np.concatenate([small, R])
+    whole = rb.log3(big)
+    for k in (CHUNK - 1, CHUNK, CHUNK + 1):
+        assert np.array_equal(rb.log3(big[:k]), whole[:k])
+        assert np.array_equal(rb.log3(big[k:]), whole[k:])
 
 
 def test_log3_result_is_skew_with_theta_at_most_pi():
