@@ -85,52 +85,53 @@ _EXP3_RESIDUES = _coefficients(
     + [{_at(0, 1): 1, _at(1, 0): 1}, {_at(0, 2): 1, _at(2, 0): 1}, {_at(1, 2): 1, _at(2, 1): 1}]
 ).T.copy()
 
-#: exp3 output: R = I + a [w] + 2 c [w]^2 from the features (e_x, e_y, c y^2,
-#: c z^2, c x y, c x z, c y z, a x, a y, a z) of w = (x, y, z), where
-#: e_i = 1/2 - c w_i^2: R_00 = 2 e_y - 2 c z^2 = (1 - 2 c y^2) - 2 c z^2,
-#: R_01 = 2 c x y - a z, and so on -- two terms at most, so the order in
+#: exp3 output: R = I + 2 a [u] + 2 g [u]^2 from the features (e_x, e_y,
+#: g y^2, g z^2, g x y, g x z, g y z, a x, a y, a z) of u = w / 2 = (x, y, z),
+#: where e_i = 1/2 - g u_i^2: R_00 = 2 e_y - 2 g z^2 = (1 - 2 g y^2) - 2 g z^2,
+#: R_01 = 2 g x y - 2 a z, and so on -- two terms at most, so the order in
 #: which BLAS adds cannot matter, and the diagonal is rounded as the scalar
-#: path's ``(1 - 2 c y^2) - 2 c z^2``.
+#: path's ``(1 - c y^2) - c z^2``.
 _EXP3_OUT = np.zeros((10, 9))
 for _i, (_e, _square) in enumerate(((1, 3), (0, 3), (0, 2))):  # R_00, R_11, R_22
     _EXP3_OUT[_e, _at(_i, _i)] = 2.0
     _EXP3_OUT[_square, _at(_i, _i)] = -2.0
 for (_i, _j), _product, _axis, _sign in (
-    ((0, 1), 4, 9, -1.0),  # R_01 = 2 c x y - a z
-    ((1, 0), 4, 9, 1.0),  # R_10 = 2 c x y + a z
-    ((0, 2), 5, 8, 1.0),  # R_02 = 2 c x z + a y
-    ((2, 0), 5, 8, -1.0),  # R_20 = 2 c x z - a y
-    ((1, 2), 6, 7, -1.0),  # R_12 = 2 c y z - a x
-    ((2, 1), 6, 7, 1.0),  # R_21 = 2 c y z + a x
+    ((0, 1), 4, 9, -1.0),  # R_01 = 2 g x y - 2 a z
+    ((1, 0), 4, 9, 1.0),  # R_10 = 2 g x y + 2 a z
+    ((0, 2), 5, 8, 1.0),  # R_02 = 2 g x z + 2 a y
+    ((2, 0), 5, 8, -1.0),  # R_20 = 2 g x z - 2 a y
+    ((1, 2), 6, 7, -1.0),  # R_12 = 2 g y z - 2 a x
+    ((2, 1), 6, 7, 1.0),  # R_21 = 2 g y z + 2 a x
 ):
     _EXP3_OUT[_product, _at(_i, _j)] = 2.0
-    _EXP3_OUT[_axis, _at(_i, _j)] = _sign
+    _EXP3_OUT[_axis, _at(_i, _j)] = 2.0 * _sign
 
 
 def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndarray:
     """``exp3`` of the flattened matrices ``W9`` (shape ``(N, 9)``, C-contiguous), as ``(N, 9)``.
 
     Rodrigues' formula ``R = I + (sin(theta) / theta) W + ((1 - cos(theta)) /
-    theta^2) W^2`` with ``w = (W_21, W_02, W_10)``, ``theta = |w|``, through
-    ``T = tan(theta / 2)`` alone (``sin(theta) = 2 T / (1 + T^2)``, ``1 -
-    cos(theta) = 2 T^2 / (1 + T^2)``)::
+    theta^2) W^2`` in the half vector ``u = w / 2 = (W_21, W_02, W_10) / 2``,
+    ``h = |u| = theta / 2``, through ``T = tan(h)`` alone (``sin(theta) = 2 T
+    / (1 + T^2)``, ``1 - cos(theta) = 2 T^2 / (1 + T^2)``)::
 
-        a = sin(theta) / theta               = T / ((1 + T^2) theta / 2)
-        c = (1 - cos(theta)) / (2 theta^2)   = T^2 / ((1 + T^2) theta^2)
-        R = I + a [w] + 2 c [w]^2
+        a = sin(theta) / theta    = T / ((1 + T^2) h)
+        g = sin^2(h) / h^2        = T^2 / ((1 + T^2) h^2)
+        R = I + 2 a [u] + 2 g [u]^2
 
-    the same formulas and order of operations as the scalar path of
-    ``so3.exp3``.  The chunk is checked by one product with the input as it
-    lies (``(m, 9) @ (9, 6)``, which also brings it into cache), and ``w`` is
-    copied out of it; ``on_invalid(start, stop)`` is called on a chunk that
-    fails the cheap test and must raise if the chunk is really invalid.
+    the scalar path of ``so3.exp3`` in ``w`` instead of ``u``: the two differ
+    by exact powers of two only, so every rounding is the same.  The chunk is
+    checked by one product with the input as it lies (``(m, 9) @ (9, 6)``,
+    which also brings it into cache), and ``u`` is copied out of it;
+    ``on_invalid(start, stop)`` is called on a chunk that fails the cheap
+    test and must raise if the chunk is really invalid.
     """
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
     rows = np.empty((6, width))
     residues = np.empty((width, 6))
-    w_rows = np.empty((3, width))
+    u_rows = np.empty((3, width))
     squares = np.empty((3, width))
     features = np.empty((10, width))
     tol2 = numerics.SKEW_TOL**2
@@ -138,7 +139,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     for start, stop in _chunks(n):
         m = stop - start
         W = W9[start:stop]
-        g = rows[:, :m]
+        work = rows[:, :m]
         # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
         residue = residues[:m]
         with np.errstate(over="ignore", invalid="ignore"):
@@ -146,45 +147,44 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             flat = residue.ravel()
             if not dot(flat, flat) <= tol2:
                 on_invalid(start, stop)  # some |residue| > SKEW_TOL, or NaN
-        w = w_rows[:, :m]  # w = (W_21, W_02, W_10), gathered once (strided reads cost more)
-        x, y, z = w
-        np.copyto(x, W[:, 7])
-        np.copyto(y, W[:, 2])
-        np.copyto(z, W[:, 3])
-        t, half, T, T2, D, Dt = g
+        u = u_rows[:, :m]  # u = w / 2, gathered once (strided reads cost more in every pass)
+        x, y, z = u
+        mul(W[:, 7], 0.5, x)
+        mul(W[:, 2], 0.5, y)
+        mul(W[:, 3], 0.5, z)
+        h2, h, T, T2, D, Dh = work
         f = features[:, :m]
         sq = squares[:, :m]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # caught below
-            mul(w, w, sq)
-            add(sq[0], sq[1], t)
-            add(t, sq[2], t)  # theta^2
-            np.sqrt(t, half)
-            mul(half, 0.5, half)  # theta / 2
-            np.tan(half, T)
+            mul(u, u, sq)
+            add(sq[0], sq[1], h2)
+            add(h2, sq[2], h2)  # h^2 = |u|^2
+            np.sqrt(h2, h)
+            np.tan(h, T)
             mul(T, T, T2)
             add(T2, 1.0, D)
-            mul(D, t, Dt)
-            mul(D, half, D)
-            a, c = T, T2
-            div(T, D, a)
-            div(T2, Dt, c)
+            mul(D, h, Dh)
+            mul(D, h2, D)
+            a, g = T, T2
+            div(T, Dh, a)
+            div(T2, D, g)
             if not np.isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
-                if np.isinf(t).any():
+                if np.isinf(h2).any():
                     on_invalid(start, stop)
-                zero = t == 0.0  # the limits a = 1, c = 1/4
+                zero = h2 == 0.0  # the limits a = g = 1
                 a[zero] = 1.0
-                c[zero] = 0.25
-        cx, cy = f[4], f[6]
-        mul(x, c, cx)
-        mul(y, c, cy)
-        mul(cy, z, f[6])  # c y z
-        mul(cx, z, f[5])  # c x z
-        mul(cx, y, f[4])  # c x y
-        mul(sq[1:3], c, f[2:4])  # c y^2, c z^2
-        mul(sq[0], c, sq[0])  # c x^2
+                g[zero] = 1.0
+        gx, gy = f[4], f[6]
+        mul(x, g, gx)
+        mul(y, g, gy)
+        mul(gy, z, f[6])  # g y z
+        mul(gx, z, f[5])  # g x z
+        mul(gx, y, f[4])  # g x y
+        mul(sq[1:3], g, f[2:4])  # g y^2, g z^2
+        mul(sq[0], g, sq[0])  # g x^2
         np.subtract(0.5, sq[0], f[0])  # e_x
         np.subtract(0.5, f[2], f[1])  # e_y
-        mul(w, a, f[7:10])
+        mul(u, a, f[7:10])
         np.matmul(f.T, _EXP3_OUT, out[start:stop])
     return out
 
