@@ -28,8 +28,9 @@ Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
 ``log3`` about 9 ms against scipy's ``from_matrix(R).as_rotvec()`` 65 ms.
 ``exp3`` about 3.5 ms alone and 3.8-4.4 ms in the benchmark (whose baseline
 runs between ours and evicts the input from the cache) against scipy's
-``from_rotvec(w).as_matrix()`` 2.9 ms (3.7 ms in some runs): the output product costs about 0.8 ms (the
-interleaving of nine rows, which a transposed copy does no faster);
+``from_rotvec(w).as_matrix()`` 2.9 ms (3.7 ms in some runs): the output
+product costs about 0.8 ms (the interleaving of nine rows, which a
+transposed copy does no faster);
 reading, checking and gathering the input 0.75 ms; ``np.tan`` and
 ``np.sqrt`` 0.3 ms; two dozen other elementwise passes about 0.07 ms each.
 scipy's whole compiled loop spends about 29 ns a rotation.  Tried and
