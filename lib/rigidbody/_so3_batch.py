@@ -57,6 +57,20 @@ from . import numerics
 CHUNK = 6144
 
 
+def _aligned_rows(k: int, width: int) -> np.ndarray:
+    """An uninitialised ``(k, width)`` float64 block whose every row starts on a 64-byte boundary.
+
+    numpy aligns its allocations to 16 bytes only, and an elementwise ufunc
+    on rows that are not aligned to a cache line (the width of an AVX-512
+    register) takes about twice as long here: 3.6 against 1.6 us for a
+    product of 6144 elements.  Rows are padded to a multiple of 8 elements.
+    """
+    stride = -(-width // 8) * 8
+    raw = np.empty(k * stride + 8)
+    first = (-raw.ctypes.data % 64) // 8  # numpy's data is 8-aligned at least
+    return raw[first : first + k * stride].reshape(k, stride)[:, :width]
+
+
 def _coefficients(rows: list[dict[int, float]]) -> np.ndarray:
     """A ``(len(rows), 9)`` matrix: row ``k`` is ``sum(c * W.flat[j] for j, c in rows[k].items())``."""
     matrix = np.zeros((len(rows), 9))
@@ -131,43 +145,52 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
-    rows = np.empty((6, width))
     residues = np.empty((width, 6))
-    u_rows = np.empty((3, width))
-    squares = np.empty((3, width))
-    features = np.empty((10, width))
+    u_rows = _aligned_rows(3, width)
+    squares = _aligned_rows(3, width)
+    rows = _aligned_rows(6, width)
+    features = _aligned_rows(10, width)
     tol2 = numerics.SKEW_TOL**2
-    mul, add, div, dot = np.multiply, np.add, np.divide, np.dot
-    for start, stop in _chunks(n):
-        m = stop - start
-        W = W9[start:stop]
-        work = rows[:, :m]
-        # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
-        residue = residues[:m]
-        with np.errstate(over="ignore", invalid="ignore"):
-            np.matmul(W, _EXP3_RESIDUES, residue)
-            flat = residue.ravel()
+    mul, add, sub, div, dot, matmul = np.multiply, np.add, np.subtract, np.divide, np.dot, np.matmul
+    m = 0
+    # One errstate for the whole loop (entering one costs a microsecond): the
+    # products may overflow or make NaN, and every such case is caught below.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        for start, stop in _chunks(n):
+            if stop - start != m:  # the views, once for all full chunks (a chunk is ~40 calls)
+                m = stop - start
+                residue = residues[:m]
+                flat = residue.ravel()
+                u = u_rows[:, :m]
+                x, y, z = u
+                sq = squares[:, :m]
+                sq_x, sq_y, sq_z = sq
+                sq_yz = sq[1:3]
+                h2, h, T, T2, D, Dh = rows[:, :m]
+                a, g = T, T2  # computed in place
+                f = features[:, :m]
+                e_x, e_y, gy2_gz2, gy2 = f[0], f[1], f[2:4], f[2]
+                gxy, gxz, gyz, a_u = f[4], f[5], f[6], f[7:10]
+                f_T = f.T
+            W = W9[start:stop]
+            # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
+            matmul(W, _EXP3_RESIDUES, residue)
             if not dot(flat, flat) <= tol2:
                 on_invalid(start, stop)  # some |residue| > SKEW_TOL, or NaN
-        u = u_rows[:, :m]  # u = w / 2, gathered once (strided reads cost more in every pass)
-        x, y, z = u
-        mul(W[:, 7], 0.5, x)
-        mul(W[:, 2], 0.5, y)
-        mul(W[:, 3], 0.5, z)
-        h2, h, T, T2, D, Dh = work
-        f = features[:, :m]
-        sq = squares[:, :m]
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # caught below
+            # --- u = w / 2, gathered once (strided reads cost more in every pass)
+            mul(W[:, 7], 0.5, x)
+            mul(W[:, 2], 0.5, y)
+            mul(W[:, 3], 0.5, z)
+            # --- a = T / (D h) and g = T^2 / (D h^2), D = 1 + T^2, T = tan(h), h = |u|
             mul(u, u, sq)
-            add(sq[0], sq[1], h2)
-            add(h2, sq[2], h2)  # h^2 = |u|^2
+            add(sq_x, sq_y, h2)
+            add(h2, sq_z, h2)
             np.sqrt(h2, h)
             np.tan(h, T)
             mul(T, T, T2)
             add(T2, 1.0, D)
             mul(D, h, Dh)
             mul(D, h2, D)
-            a, g = T, T2
             div(T, Dh, a)
             div(T2, D, g)
             if not np.isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
@@ -176,18 +199,18 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
                 zero = h2 == 0.0  # the limits a = g = 1
                 a[zero] = 1.0
                 g[zero] = 1.0
-        gx, gy = f[4], f[6]
-        mul(x, g, gx)
-        mul(y, g, gy)
-        mul(gy, z, f[6])  # g y z
-        mul(gx, z, f[5])  # g x z
-        mul(gx, y, f[4])  # g x y
-        mul(sq[1:3], g, f[2:4])  # g y^2, g z^2
-        mul(sq[0], g, sq[0])  # g x^2
-        np.subtract(0.5, sq[0], f[0])  # e_x
-        np.subtract(0.5, f[2], f[1])  # e_y
-        mul(u, a, f[7:10])
-        np.matmul(f.T, _EXP3_OUT, out[start:stop])
+            # --- the features, and R from them in one product
+            mul(x, g, gxy)
+            mul(y, g, gyz)
+            mul(gyz, z, gyz)  # g y z
+            mul(gxy, z, gxz)  # g x z
+            mul(gxy, y, gxy)  # g x y
+            mul(sq_yz, g, gy2_gz2)  # g y^2, g z^2
+            mul(sq_x, g, sq_x)  # g x^2
+            sub(0.5, sq_x, e_x)
+            sub(0.5, gy2, e_y)
+            mul(u, a, a_u)
+            matmul(f_T, _EXP3_OUT, out[start:stop])
     return out
 
 
@@ -248,11 +271,11 @@ def log3_many(
     n_all = np.empty(n_total)
     theta_all = np.empty(n_total)
     width = min(n_total, CHUNK)
-    rows = np.empty((27, width))
-    residues = np.empty((6, width))
-    scratch = np.empty((3, width))
-    v_rows = np.empty((3, width))
-    scalars = np.empty((5, width))
+    rows = _aligned_rows(27, width)
+    residues = _aligned_rows(6, width)
+    scratch = _aligned_rows(3, width)
+    v_rows = _aligned_rows(3, width)
+    scalars = _aligned_rows(5, width)
     tol2 = (numerics.ROTATION_TOL / 6) ** 2
     threshold = numerics.LOG3_SYMMETRIC_BRANCH_COS
     mul, add, sub, ge = np.multiply, np.add, np.subtract, np.greater_equal
