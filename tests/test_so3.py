@@ -107,6 +107,18 @@ def test_exp3_batched_and_scalar_paths_are_one_formula():
         assert np.array_equal(rb.exp3(big[k:]), whole[k:])
 
 
+def test_the_kernels_work_rows_start_on_cache_lines():
+    """Every row of a work block is 64-byte aligned (an elementwise pass on misaligned rows is twice as slow)."""
+    from rigidbody._so3_batch import _aligned_rows
+
+    for k, width in ((1, 1), (3, 7), (10, 6144), (27, 5), (6, 6143)):
+        block = _aligned_rows(k, width)
+        assert block.shape == (k, width) and block.dtype == np.float64
+        assert all(row.ctypes.data % 64 == 0 for row in block)
+        block[...] = np.arange(k * width).reshape(k, width)  # writable, rows do not overlap
+        assert np.array_equal(block, np.arange(k * width).reshape(k, width))
+
+
 def test_exp3_of_an_overflowing_angle_is_a_clear_error():
     for W in (rb.skew([1e200, 0, 0]), np.broadcast_to(rb.skew([0, 0, -1e160]), (2, 3, 3))):
         with pytest.raises(ValueError, match=r"below 1e154 .* got 1e\+(200|160)"):

@@ -14,10 +14,14 @@ So the kernels
   0, +-1 and +-2.  Each such coefficient is a power of two, so every
   product term is exact, and an output with at most two non-zero terms is
   one correctly rounded sum whatever order BLAS adds in;
-* do every other step as an elementwise ufunc on whole ``(k, CHUNK)`` blocks;
-  a choice between two branches is a sum of both weighted by exact 0/1
-  factors (``np.copyto(..., where=...)`` is five times slower on a random
-  mask).
+* do every other step as an elementwise ufunc on whole ``(k, CHUNK)`` blocks
+  whose rows start on a 64-byte boundary (``_aligned_rows``: numpy aligns
+  to 16 bytes, and a misaligned pass takes twice as long here); a choice
+  between two branches is a sum of both weighted by exact 0/1 factors
+  (``np.copyto(..., where=...)`` is five times slower on a random mask);
+* make their views and enter ``np.errstate`` once, not in every chunk: a
+  chunk of ``exp3`` is about forty numpy calls, and their Python overhead
+  was a tenth of its time.
 
 Validation is folded in: a chunk passes one cheap, *sufficient* test (a sum
 of squared residues, one ``np.dot``; NaN and infinity fail it too), and only
@@ -25,23 +29,27 @@ a chunk that fails it is checked entry by entry by the caller, which raises
 the precise error or lets the chunk through.
 
 Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
-``log3`` about 9 ms against scipy's ``from_matrix(R).as_rotvec()`` 65 ms.
-``exp3`` about 3.5 ms alone and 3.8-4.4 ms in the benchmark (whose baseline
+``log3`` about 8 ms against scipy's ``from_matrix(R).as_rotvec()`` 65 ms.
+``exp3`` about 3.0 ms alone and 3.2-3.4 ms in the benchmark (whose baseline
 runs between ours and evicts the input from the cache) against scipy's
-``from_rotvec(w).as_matrix()`` 2.9 ms (3.7 ms in some runs): the output
-product costs about 0.8 ms (the interleaving of nine rows, which a
-transposed copy does no faster);
-reading, checking and gathering the input 0.75 ms; ``np.tan`` and
-``np.sqrt`` 0.3 ms; two dozen other elementwise passes about 0.07 ms each.
+``from_rotvec(w).as_matrix()`` 2.8-2.9 ms.  Where it goes: checking the
+input (one product, which is also where the input is first read) 0.65 ms;
+gathering ``u`` 0.25; ``np.tan``, ``np.sqrt``, the two divisions and the
+other scalar steps 0.7; the ten features 0.45; the output product 0.65 (a
+product with nine output columns costs half as much again as one with
+eight, and a ninth column written apart costs as much as it saves).
 scipy's whole compiled loop spends about 29 ns a rotation.  Tried and
-slower: two threads (the GIL is held for every call's set-up), a
-component-major output with one transposed copy, ``np.sin`` and ``np.cos``
+slower or no faster: two threads (the GIL is held for every call's set-up,
+and it would compare two cores against scipy's one), a component-major
+output with one transposed copy, the output product the other way round
+(``(9, 10) @ F`` into the transposed output), ``np.sin`` and ``np.cos``
 (the C library's, 6 ns an element each, where numpy's ``np.tan`` is
-vectorised at 2 ns), gathering the input with a ``(9, 9) @ (9, m)``
-product, reading it as strided columns in every pass.  Tried and not kept:
-an 8-column product plus one strided column (1 % faster, a third way to
-round ``R_22``), ``c = k a`` with ``k = T / theta`` (one pass fewer, but
-5 eps near pi).
+vectorised at 1.4 ns), gathering the input with a ``(9, 9) @ (9, m)``
+product, reading it as strided columns in every pass, fewer but
+broadcasting calls (``g * [x, y]``), ``np.einsum`` for ``|u|^2``, chunks of
+4096, 8192 and 12288.  Tried and not kept: an 8-column product plus one
+strided column (1 % faster, a third way to round ``R_22``), ``c = k a``
+with ``k = T / theta`` (one pass fewer, but 5 eps near pi).
 """
 
 from __future__ import annotations
