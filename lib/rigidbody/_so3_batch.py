@@ -65,18 +65,28 @@ from . import numerics
 CHUNK = 6144
 
 
-def _aligned_rows(k: int, width: int) -> np.ndarray:
-    """An uninitialised ``(k, width)`` float64 block whose every row starts on a 64-byte boundary.
+def _aligned(size: int) -> np.ndarray:
+    """An uninitialised float64 vector of ``size`` elements starting on a 64-byte boundary.
 
     numpy aligns its allocations to 16 bytes only, and an elementwise ufunc
-    on rows that are not aligned to a cache line (the width of an AVX-512
+    on data that is not aligned to a cache line (the width of an AVX-512
     register) takes about twice as long here: 3.6 against 1.6 us for a
-    product of 6144 elements.  Rows are padded to a multiple of 8 elements.
+    product of 6144 elements.
     """
-    stride = -(-width // 8) * 8
-    raw = np.empty(k * stride + 8)
+    raw = np.empty(size + 8)
     first = (-raw.ctypes.data % 64) // 8  # numpy's data is 8-aligned at least
-    return raw[first : first + k * stride].reshape(k, stride)[:, :width]
+    return raw[first : first + size]
+
+
+def _padded(width: int) -> int:
+    """``width`` rounded up to a whole number of cache lines (8 floats)."""
+    return -(-width // 8) * 8
+
+
+def _aligned_rows(k: int, width: int) -> np.ndarray:
+    """An uninitialised ``(k, width)`` float64 block whose every row starts on a 64-byte boundary."""
+    stride = _padded(width)
+    return _aligned(k * stride).reshape(k, stride)[:, :width]
 
 
 def _coefficients(rows: list[dict[int, float]]) -> np.ndarray:
@@ -109,14 +119,15 @@ _EXP3_RESIDUES = _coefficients(
     + [{_at(0, 1): 1, _at(1, 0): 1}, {_at(0, 2): 1, _at(2, 0): 1}, {_at(1, 2): 1, _at(2, 1): 1}]
 ).T.copy()
 
-#: exp3 output: R = I + 2 a [u] + 2 g [u]^2 from the features (e_x, e_y,
-#: g y^2, g z^2, g x y, g x z, g y z, a x, a y, a z) of u = w / 2 = (x, y, z),
+#: exp3 output: R = I + 2 a [u] + 2 g [u]^2 from the features (e_x, g y^2,
+#: g z^2, e_y, g x y, g x z, g y z, a x, a y, a z) of u = w / 2 = (x, y, z),
 #: where e_i = 1/2 - g u_i^2: R_00 = 2 e_y - 2 g z^2 = (1 - 2 g y^2) - 2 g z^2,
 #: R_01 = 2 g x y - 2 a z, and so on -- two terms at most, so the order in
 #: which BLAS adds cannot matter, and the diagonal is rounded as the scalar
-#: path's ``(1 - c y^2) - c z^2``.
+#: path's ``(1 - c y^2) - c z^2``.  (The order of the features is the order
+#: in which ``exp3_many`` makes them in place.)
 _EXP3_OUT = np.zeros((10, 9))
-for _i, (_e, _square) in enumerate(((1, 3), (0, 3), (0, 2))):  # R_00, R_11, R_22
+for _i, (_e, _square) in enumerate(((3, 2), (0, 2), (0, 1))):  # R_00, R_11, R_22
     _EXP3_OUT[_e, _at(_i, _i)] = 2.0
     _EXP3_OUT[_square, _at(_i, _i)] = -2.0
 for (_i, _j), _product, _axis, _sign in (
@@ -153,11 +164,14 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
-    residues = np.empty((width, 6))
-    u_rows = _aligned_rows(3, width)
-    squares = _aligned_rows(3, width)
-    rows = _aligned_rows(6, width)
-    features = _aligned_rows(10, width)
+    # Every quantity is made in place where it can be, inside two blocks that
+    # stay in L2 cache: the ten features (u is gathered into their last three
+    # rows, its squares into the first three; the check's residues use their
+    # memory before that) and five rows for the scalars.  In place, a pass
+    # moves three cache lines where a pass into a fresh row moves four.
+    memory = _aligned(10 * _padded(width))
+    features = memory.reshape(10, -1)[:, :width]
+    rows = _aligned_rows(5, width)
     tol2 = numerics.SKEW_TOL**2
     mul, add, sub, div, dot, matmul = np.multiply, np.add, np.subtract, np.divide, np.dot, np.matmul
     m = 0
@@ -167,19 +181,17 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
         for start, stop in _chunks(n):
             if stop - start != m:  # the views, once for all full chunks (a chunk is ~40 calls)
                 m = stop - start
-                residue = residues[:m]
-                flat = residue.ravel()
-                u = u_rows[:, :m]
-                x, y, z = u
-                sq = squares[:, :m]
-                sq_x, sq_y, sq_z = sq
-                sq_yz = sq[1:3]
-                h2, h, T, T2, D, Dh = rows[:, :m]
-                a, g = T, T2  # computed in place
+                residue = memory[: 6 * m].reshape(m, 6)
+                flat = residue.reshape(-1)
                 f = features[:, :m]
-                e_x, e_y, gy2_gz2, gy2 = f[0], f[1], f[2:4], f[2]
-                gxy, gxz, gyz, a_u = f[4], f[5], f[6], f[7:10]
                 f_T = f.T
+                sq, u = f[0:3], f[7:10]
+                x, y, z = u
+                sq_x, sq_y, sq_z = sq
+                e_x, gy2, e_y = f[0], f[1], f[3]  # e_x and g y^2 where x^2 and y^2 were
+                gxy, gxz, gyz = f[4], f[5], f[6]
+                h2, h, T, T2, D = rows[:, :m]
+                a, g = T, T2
             W = W9[start:stop]
             # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
             matmul(W, _EXP3_RESIDUES, residue)
@@ -197,9 +209,9 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             np.tan(h, T)
             mul(T, T, T2)
             add(T2, 1.0, D)
-            mul(D, h, Dh)
-            mul(D, h2, D)
-            div(T, Dh, a)
+            mul(D, h, h)  # D h
+            mul(D, h2, D)  # D h^2
+            div(T, h, a)
             div(T2, D, g)
             if not np.isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
                 if np.isinf(h2).any():
@@ -213,11 +225,10 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             mul(gyz, z, gyz)  # g y z
             mul(gxy, z, gxz)  # g x z
             mul(gxy, y, gxy)  # g x y
-            mul(sq_yz, g, gy2_gz2)  # g y^2, g z^2
-            mul(sq_x, g, sq_x)  # g x^2
-            sub(0.5, sq_x, e_x)
+            mul(sq, g, sq)  # g x^2, g y^2, g z^2
             sub(0.5, gy2, e_y)
-            mul(u, a, a_u)
+            sub(0.5, e_x, e_x)  # e_x = 1/2 - g x^2
+            mul(u, a, u)  # a x, a y, a z
             matmul(f_T, _EXP3_OUT, out[start:stop])
     return out
 
