@@ -164,14 +164,16 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     n = len(W9)
     out = np.empty((n, 9))
     width = min(n, CHUNK)
-    # Every quantity is made in place where it can be, inside two blocks that
-    # stay in L2 cache: the ten features (u is gathered into their last three
-    # rows, its squares into the first three; the check's residues use their
-    # memory before that) and five rows for the scalars.  In place, a pass
-    # moves three cache lines where a pass into a fresh row moves four.
+    # Every quantity is made in place where it can be, inside one block of ten
+    # rows that stays in L2 cache: the features.  u is gathered into their
+    # last three rows and its squares into the first three; the check's
+    # residues use their memory before that, and the scalars (h^2, h, T, T^2)
+    # the four rows whose features come last.  One more row holds D and then
+    # a.  In place, a pass moves three cache lines where a pass into a fresh
+    # row moves four, and the smaller the block, the less of it is evicted.
     memory = _aligned(10 * _padded(width))
     features = memory.reshape(10, -1)[:, :width]
-    rows = _aligned_rows(5, width)
+    extra = _aligned(width)
     tol2 = numerics.SKEW_TOL**2
     mul, add, sub, div, dot, matmul = np.multiply, np.add, np.subtract, np.divide, np.dot, np.matmul
     m = 0
@@ -188,10 +190,11 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
                 sq, u = f[0:3], f[7:10]
                 x, y, z = u
                 sq_x, sq_y, sq_z = sq
-                e_x, gy2, e_y = f[0], f[1], f[3]  # e_x and g y^2 where x^2 and y^2 were
-                gxy, gxz, gyz = f[4], f[5], f[6]
-                h2, h, T, T2, D = rows[:, :m]
-                a, g = T, T2
+                e_x, gy2 = f[0], f[1]  # where x^2 and y^2 were
+                h2, h, T, T2 = f[3:7]
+                e_y, gxy, gxz, gyz = f[3:7]  # where h^2, h, T and T^2 were
+                D = a = extra[:m]
+                g = T2
             W = W9[start:stop]
             # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
             matmul(W, _EXP3_RESIDUES, residue)
@@ -211,23 +214,23 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             add(T2, 1.0, D)
             mul(D, h, h)  # D h
             mul(D, h2, D)  # D h^2
-            div(T, h, a)
             div(T2, D, g)
+            div(T, h, a)  # into D's row, which is free now
             if not np.isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
                 if np.isinf(h2).any():
                     on_invalid(start, stop)
                 zero = h2 == 0.0  # the limits a = g = 1
                 a[zero] = 1.0
                 g[zero] = 1.0
-            # --- the features, and R from them in one product
-            mul(x, g, gxy)
-            mul(y, g, gyz)
-            mul(gyz, z, gyz)  # g y z
-            mul(gxy, z, gxz)  # g x z
-            mul(gxy, y, gxy)  # g x y
+            # --- the features (g is used up last), and R from them in one product
             mul(sq, g, sq)  # g x^2, g y^2, g z^2
             sub(0.5, gy2, e_y)
             sub(0.5, e_x, e_x)  # e_x = 1/2 - g x^2
+            mul(x, g, gxy)  # g x
+            mul(gxy, z, gxz)  # g x z
+            mul(gxy, y, gxy)  # g x y
+            mul(y, g, gyz)  # g y, where g was
+            mul(gyz, z, gyz)  # g y z
             mul(u, a, u)  # a x, a y, a z
             matmul(f_T, _EXP3_OUT, out[start:stop])
     return out
