@@ -54,6 +54,7 @@ with ``k = T / theta`` (one pass fewer, but 5 eps near pi).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -176,6 +177,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     extra = _aligned(width)
     tol2 = numerics.SKEW_TOL**2
     mul, add, sub, div, dot, matmul = np.multiply, np.add, np.subtract, np.divide, np.dot, np.matmul
+    isfinite = math.isfinite  # on a numpy scalar: a tenth of np.isfinite's time
     m = 0
     # One errstate for the whole loop (entering one costs a microsecond): the
     # products may overflow or make NaN, and every such case is caught below.
@@ -216,7 +218,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             mul(D, h2, D)  # D h^2
             div(T2, D, g)
             div(T, h, a)  # into D's row, which is free now
-            if not np.isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
+            if not isfinite(dot(a, a)):  # 0 / 0 where W = 0, NaN where theta^2 overflowed
                 if np.isinf(h2).any():
                     on_invalid(start, stop)
                 zero = h2 == 0.0  # the limits a = g = 1
