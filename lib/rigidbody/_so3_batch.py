@@ -61,9 +61,28 @@ import numpy as np
 
 from . import numerics
 
-#: Matrices per chunk: 6144 keeps a chunk and its temporaries (about 1.5 MB) in
-#: L2 cache; it measures 4 % faster than 8192 for exp3, 4096 and 16384 no faster.
-CHUNK = 6144
+#: numpy's BLAS (OpenBLAS) computes a dot product of more than ``_SERIAL_DOT``
+#: elements, and a matrix product whose M N K reaches ``_SERIAL_GEMM``, on
+#: several threads -- and its worker threads then spin between calls and keep
+#: the machine's other core busy (measured: as much CPU time as the caller's
+#: own).  Every BLAS call in these kernels stays below both, so they run on one
+#: core, like scipy's compiled loops they are measured against, and leave the
+#: other core to whoever needs it (``tests/test_so3.py`` checks this).
+_SERIAL_DOT = 10_000
+_SERIAL_GEMM = 2 * 4 * 65_536  # OpenBLAS: threads = M N K / (GEMM_MULTITHREAD_THRESHOLD * 65536)
+
+#: Matrices per chunk: small enough that a chunk and its temporaries (about
+#: 1.2 MB for exp3) stay in L2 cache and every BLAS call is single-threaded:
+#: exp3's output product is 5000 x 10 x 9, the sums of squared residues are
+#: three dot products of 2 x 5000 elements.  5120 and 6144 measure no faster.
+CHUNK = 5000
+assert 10 * 9 * CHUNK < _SERIAL_GEMM and 9 * 9 * CHUNK < _SERIAL_GEMM and 2 * CHUNK <= _SERIAL_DOT
+
+
+def _sum_of_squares(pieces: list[np.ndarray]) -> float:
+    """``sum(x * x)`` over the pieces of ``np.array_split(flat, 3)``, three single-threaded dot products."""
+    p, q, r = pieces
+    return np.dot(p, p) + np.dot(q, q) + np.dot(r, r)
 
 
 def _aligned(size: int) -> np.ndarray:
@@ -178,6 +197,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
     tol2 = numerics.SKEW_TOL**2
     mul, add, sub, div, dot, matmul = np.multiply, np.add, np.subtract, np.divide, np.dot, np.matmul
     isfinite = math.isfinite  # on a numpy scalar: a tenth of np.isfinite's time
+    sum_of_squares = _sum_of_squares
     m = 0
     # One errstate for the whole loop (entering one costs a microsecond): the
     # products may overflow or make NaN, and every such case is caught below.
@@ -186,7 +206,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             if stop - start != m:  # the views, once for all full chunks (a chunk is ~40 calls)
                 m = stop - start
                 residue = memory[: 6 * m].reshape(m, 6)
-                flat = residue.reshape(-1)
+                pieces = np.array_split(residue.reshape(-1), 3)  # 2 m elements each
                 f = features[:, :m]
                 f_T = f.T
                 sq, u = f[0:3], f[7:10]
@@ -200,7 +220,7 @@ def exp3_many(W9: np.ndarray, on_invalid: Callable[[int, int], None]) -> np.ndar
             W = W9[start:stop]
             # --- skew-symmetric?  The diagonal, W_01 + W_10, W_02 + W_20, W_12 + W_21 vanish
             matmul(W, _EXP3_RESIDUES, residue)
-            if not dot(flat, flat) <= tol2:
+            if not sum_of_squares(pieces) <= tol2:
                 on_invalid(start, stop)  # some |residue| > SKEW_TOL, or NaN
             # --- u = w / 2, gathered once (strided reads cost more in every pass)
             mul(W[:, 7], 0.5, x)
@@ -306,8 +326,10 @@ def log3_many(
     for start, stop in _chunks(n_total):
         m = stop - start
         G = rows[:, :m]
+        R_T = R9[start:stop].T
         with np.errstate(invalid="ignore"):  # 0 * inf in the product: caught below
-            np.matmul(_LOG3_IN, R9[start:stop].T, G)
+            for k in range(0, 27, 9):  # three products of 9 rows: each single-threaded
+                np.matmul(_LOG3_IN[k : k + 9], R_T, G[k : k + 9])
         c0x, c1x, c2 = G[0:5], G[5:10], G[10:13]
         c0, c1 = c0x[:3], c1x[:3]
         res, tmp = residues[:, :m], scratch[:, :m]
@@ -324,8 +346,7 @@ def log3_many(
             mul(c0x[2:5], c1x[1:4], tmp)  # (c0z c1y, c0x c1z, c0y c1x)
             sub(cross, tmp, cross)
             sub(cross, c2, cross)
-            flat = res.ravel()
-            if not np.dot(flat, flat) <= tol2:  # NaN fails too
+            if not _sum_of_squares(np.array_split(res.ravel(), 3)) <= tol2:  # NaN fails too
                 on_invalid(start, stop)
 
         # --- (R - R^T) / 2 = sin(theta) [omega_hat];  tr R = 1 + 2 cos(theta)
@@ -393,5 +414,8 @@ def log3_many(
 
 
 def skew_many(r: np.ndarray) -> np.ndarray:
-    """``[r]`` for ``r`` of shape ``(3, N)``, as ``(N, 9)`` (exact)."""
-    return np.matmul(r.T, _SKEW_OUT)
+    """``[r]`` for ``r`` of shape ``(3, N)``, as ``(N, 9)`` (exact), a chunk at a time (single-threaded)."""
+    out = np.empty((r.shape[1], 9))
+    for start, stop in _chunks(r.shape[1]):
+        np.matmul(r[:, start:stop].T, _SKEW_OUT, out[start:stop])
+    return out
