@@ -20,36 +20,48 @@ So the kernels
   between two branches is a sum of both weighted by exact 0/1 factors
   (``np.copyto(..., where=...)`` is five times slower on a random mask);
 * make their views and enter ``np.errstate`` once, not in every chunk: a
-  chunk of ``exp3`` is about forty numpy calls, and their Python overhead
-  was a tenth of its time.
+  chunk of ``exp3`` is about thirty numpy calls, and their Python overhead
+  was a tenth of its time;
+* make every quantity in place where they can, inside as few rows as they
+  can (``exp3``: eleven rows of 5000, where it was twenty-two): a pass in
+  place moves three cache lines where one into a fresh row moves four, and a
+  smaller block is evicted less;
+* keep every BLAS call below the size at which numpy's OpenBLAS goes
+  multi-threaded (``_SERIAL_DOT``, ``_SERIAL_GEMM``), so that they run on one
+  core.  OpenBLAS's worker thread otherwise spins on the other core between
+  calls, as long as the caller runs, which was both unfair to scipy's
+  single-threaded baseline and slower here.
 
 Validation is folded in: a chunk passes one cheap, *sufficient* test (a sum
-of squared residues, one ``np.dot``; NaN and infinity fail it too), and only
-a chunk that fails it is checked entry by entry by the caller, which raises
-the precise error or lets the chunk through.
+of squared residues, three ``np.dot``; NaN and infinity fail it too), and
+only a chunk that fails it is checked entry by entry by the caller, which
+raises the precise error or lets the chunk through.
 
-Speed (``bench/bench_so3.py``; 2 shared cores), per 100000 matrices:
-``log3`` about 8 ms against scipy's ``from_matrix(R).as_rotvec()`` 65 ms.
-``exp3`` about 3.0 ms alone and 3.2-3.4 ms in the benchmark (whose baseline
-runs between ours and evicts the input from the cache) against scipy's
-``from_rotvec(w).as_matrix()`` 2.8-2.9 ms.  Where it goes: checking the
-input (one product, which is also where the input is first read) 0.65 ms;
-gathering ``u`` 0.25; ``np.tan``, ``np.sqrt``, the two divisions and the
-other scalar steps 0.7; the ten features 0.45; the output product 0.65 (a
-product with nine output columns costs half as much again as one with
-eight, and a ninth column written apart costs as much as it saves).
-scipy's whole compiled loop spends about 29 ns a rotation.  Tried and
-slower or no faster: two threads (the GIL is held for every call's set-up,
-and it would compare two cores against scipy's one), a component-major
-output with one transposed copy, the output product the other way round
-(``(9, 10) @ F`` into the transposed output), ``np.sin`` and ``np.cos``
-(the C library's, 6 ns an element each, where numpy's ``np.tan`` is
-vectorised at 1.4 ns), gathering the input with a ``(9, 9) @ (9, m)``
-product, reading it as strided columns in every pass, fewer but
-broadcasting calls (``g * [x, y]``), ``np.einsum`` for ``|u|^2``, chunks of
-4096, 8192 and 12288.  Tried and not kept: an 8-column product plus one
-strided column (1 % faster, a third way to round ``R_22``), ``c = k a``
-with ``k = T / theta`` (one pass fewer, but 5 eps near pi).
+Speed (``bench/bench_so3.py``; 2 shared cores, one of them used), per 100000
+matrices: ``log3`` about 10 ms against scipy's ``from_matrix(R).as_rotvec()``
+65 ms.  ``exp3`` about 2.45 ms alone and 2.6-2.85 ms in the benchmark (whose
+baseline runs between ours and evicts the input from the cache) against
+scipy's ``from_rotvec(w).as_matrix()`` 2.75-2.85 ms.  Where it goes:
+checking the input (one product, which is also where the input is first
+read) 0.47 ms, 0.73 when the input comes from memory; gathering ``u`` 0.22;
+``np.tan``, ``np.sqrt``, the two divisions and the other scalar steps 0.64;
+the ten features 0.33; the output product 0.59 (a product with nine output
+columns costs half as much again as one with eight, and a ninth column
+written apart costs as much as it saves).  scipy's whole compiled loop
+spends about 28 ns a rotation.  Tried and slower or no faster: two threads
+(the GIL is held for every call's set-up, and it would compare two cores
+against scipy's one), a component-major output with one transposed copy,
+the output product the other way round (``(9, 10) @ F`` into the transposed
+output), ``np.dot`` for ``np.matmul`` (20 % slower), ``np.sin`` and
+``np.cos`` (the C library's, 6 ns an element each, where numpy's ``np.tan``
+is vectorised at 1.4 ns), gathering the input with a ``(9, 9) @ (9, m)``
+product or a matrix-vector product, reading it as strided columns in every
+pass, computing the residues with ufuncs on strided views (four times
+slower than the product), fewer but broadcasting calls (``g * [x, y]``),
+``np.einsum`` for ``|u|^2``, an aligned output, chunks of 2500 to 12288.
+Tried and not kept: an 8-column product plus one strided column (1 %
+faster, a third way to round ``R_22``), ``c = k a`` with ``k = T / theta``
+(one pass fewer, but 5 eps near pi).
 """
 
 from __future__ import annotations
