@@ -348,12 +348,13 @@ def exp3(W: object) -> np.ndarray:
     cxy, cxz, cyz = cx * w02, cx * w10, cy * w10
     ax, ay, az = w21 * a, w02 * a, w10 * a
     cxx, cyy, czz = xx * c, yy * c, zz * c
+    ex = 1.0 - cxx  # the kernel's 2 e_x, shared by R_11 and R_22
     R = _empty((3, 3))
     _PACK9_INTO(
         R, 0,
         1.0 - cyy - czz, cxy - az, cxz + ay,
-        cxy + az, 1.0 - cxx - czz, cyz - ax,
-        cxz - ay, cyz + ax, 1.0 - cxx - cyy,
+        cxy + az, ex - czz, cyz - ax,
+        cxz - ay, cyz + ax, ex - cyy,
     )  # fmt: skip
     return R
 
