@@ -79,14 +79,15 @@ from . import numerics
 #: the machine's other core busy (measured: as much CPU time as the caller's
 #: own).  Every BLAS call in these kernels stays below both, so they run on one
 #: core, like scipy's compiled loops they are measured against, and leave the
-#: other core to whoever needs it (``tests/test_so3.py`` checks this).
+#: other core to whoever needs it (``tests/test_one_core.py`` checks this).
 _SERIAL_DOT = 10_000
 _SERIAL_GEMM = 2 * 4 * 65_536  # OpenBLAS: threads = M N K / (GEMM_MULTITHREAD_THRESHOLD * 65536)
 
 #: Matrices per chunk: small enough that a chunk and its temporaries (about
 #: 1.2 MB for exp3) stay in L2 cache and every BLAS call is single-threaded:
 #: exp3's output product is 5000 x 10 x 9, the sums of squared residues are
-#: three dot products of 2 x 5000 elements.  5120 and 6144 measure no faster.
+#: three dot products of 2 x 5000 elements.  Measured on one core: 5120 no
+#: faster, 6144 and 8192 3-5 % slower, 4000 and below 5-10 % slower.
 CHUNK = 5000
 assert 10 * 9 * CHUNK < _SERIAL_GEMM and 9 * 9 * CHUNK < _SERIAL_GEMM and 2 * CHUNK <= _SERIAL_DOT
 
