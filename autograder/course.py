@@ -27,6 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 ASSIGNMENTS: dict[str, tuple[str, ...]] = {
     "matrix_logarithm": ("01_exponential_coordinates", "02_matrix_logarithm", "03_homogeneous_transforms",
                          "04_using_transforms"),
+    "velocities_and_screws": ("05_velocities_and_twists", "06_screw_motions"),
 }
 #: The first assignment: the lecture's own (the default wherever one assignment is meant).
 ASSIGNMENT = next(iter(ASSIGNMENTS))

@@ -15,12 +15,42 @@ from autograder.outcome import to_plain
 DESIGN_FUNCTIONS = [
     "skew", "unskew", "rodrigues", "exp3", "axis_angle", "log3", "rotation_angle", "rp_to_trans", "trans_to_rp",
     "trans_inv", "to_homogeneous", "from_homogeneous", "transform_point", "displace_fixed", "displace_body",
+    # the second assignment (Chapter 3 continued: velocities, twists, screw motions)
+    "vec_to_se3", "se3_to_vec", "adjoint", "twist_in_space", "screw_to_axis", "exp6", "log6",
 ]
+WORKED_VALUES = {"worked_numbers", "screw_bc", "grasp_pose"}
 
 
 def test_every_function_of_the_design_table_is_graded():
     assert [name for name in SPECS if name in DESIGN_FUNCTIONS] == DESIGN_FUNCTIONS
-    assert set(SPECS) == set(DESIGN_FUNCTIONS) | {"worked_numbers"}
+    assert set(SPECS) == set(DESIGN_FUNCTIONS) | WORKED_VALUES
+    assert {name for name, s in SPECS.items() if s.kind == "values"} == WORKED_VALUES
+
+
+def test_each_assignment_has_its_own_specs_in_the_order_of_its_notebooks():
+    from autograder.cases import specs_of
+
+    first, second = specs_of("matrix_logarithm"), specs_of("velocities_and_screws")
+    assert list(first)[-1] == "worked_numbers" and list(second)[0] == "vec_to_se3"
+    assert set(first) | set(second) == set(SPECS) and not set(first) & set(second)
+    assert {s.notebook for s in second.values()} == {"05_velocities_and_twists", "06_screw_motions"}
+
+
+def test_the_screw_cases_hold_the_lectures_special_cases():
+    import math as _math
+
+    screw = spec("screw_to_axis")
+    (finite, *_) = screw.group("h = infinity (a pure translation)").make(group_rng(0, "screw_to_axis", "h"))
+    assert finite.args[2] == _math.inf and np.array_equal(finite.expected[:3], np.zeros(3))
+    (translation, *_) = spec("exp6").group("omega = 0 (a pure translation)").make(group_rng(0, "exp6", "x"))
+    assert not np.any(translation.args[0][:3, :3]) and np.any(translation.args[0][:3, 3])
+    log6 = spec("log6")
+    pis = log6.group("theta = pi about other axes").make(group_rng(0, "log6", "pi"))
+    assert {float(np.trace(c.args[0][:3, :3])) + 1 for c in pis if "computed" in c.label} == \
+        {2 ** -52, -(2 ** -52), -4 * 2 ** -52}
+    assert pis[-1].probe and not any(c.probe for c in pis[:-1])
+    tiny = log6.group("tiny theta").make(group_rng(0, "log6", "tiny theta"))
+    assert min(c.truth["theta"] for c in tiny) <= 1e-12 and log6.group("tiny theta").hidden
 
 
 @pytest.mark.parametrize("name", list(SPECS))

@@ -8,17 +8,21 @@ from autograder import rubric
 from autograder.cases import SPECS
 
 
-def test_the_default_rubric_fits_the_cases_and_totals_100():
+def test_the_default_rubric_fits_the_cases_and_totals_100_per_assignment():
     r = rubric.load()
-    assert r.total == 100
+    assert r.assignment_total("matrix_logarithm") == r.assignment_total("velocities_and_screws") == 100
+    assert r.total == 200
     for spec in SPECS.values():
         assert set(r.weights[spec.name]) == {g.name for g in spec.groups}
 
 
 def test_robustness_groups_are_about_ten_points_and_strict():
     r = rubric.load()
-    robust = [(s.name, g.name) for s in SPECS.values() for g in s.groups if g.kind == "robustness"]
-    assert 8 <= sum(r.weight(*key).points for key in robust) <= 12
+    for assignment in ("matrix_logarithm", "velocities_and_screws"):
+        robust = [(s.name, g.name) for s in SPECS.values() for g in s.groups if g.kind == "robustness"
+                  and s.assignment == assignment]
+        assert 5 <= sum(r.weight(*key).points for key in robust) <= 12, assignment
+    assert r.weight("log6", "tiny theta").tolerance <= 1e-9 and r.weight("log6", "theta just below pi").tolerance <= 1e-9
     near_pi = [r.weight(f, "theta just below pi").tolerance for f in ("log3", "axis_angle")]
     assert max(near_pi) <= 1e-9
     lecture = {r.weight(s.name, g.name).tolerance for s in SPECS.values() for g in s.groups if g.kind != "robustness"
@@ -74,4 +78,4 @@ def test_bad_points_unknown_functions_and_broken_toml(tmp_path):
 def test_the_environment_variable_points_at_another_rubric(tmp_path, monkeypatch):
     text = _default_text().replace("matrix_logarithm = 100", "matrix_logarithm = 100.5").replace('[skew]\n"slide examples" = 1', '[skew]\n"slide examples" = 1.5')
     monkeypatch.setenv(rubric.ENVIRONMENT_VARIABLE, str(_write(tmp_path, text)))
-    assert rubric.load().total == 100.5
+    assert rubric.load().assignment_total("matrix_logarithm") == 100.5

@@ -10,7 +10,9 @@ they are in ``autograder/rubric.toml``.
 The groups of one function live in the module of its part of the lecture:
 :mod:`.rotations` (skew ... exp3, notebook 01), :mod:`.logarithm` (axis_angle,
 log3, rotation_angle, notebook 02), :mod:`.transforms` (SE(3) and homogeneous
-coordinates), :mod:`.configurations` (displacements and the worked numbers).
+coordinates), :mod:`.configurations` (displacements and the worked numbers); the second
+assignment's :mod:`.velocities` (twists and the adjoint, notebook 05) and :mod:`.screws` (screw axes,
+exp6, log6 and the worked values, notebook 06).
 """
 
 from __future__ import annotations
@@ -21,10 +23,10 @@ from ..model import Spec
 
 
 def _registry() -> dict[str, Spec]:
-    from . import configurations, logarithm, rotations, transforms
+    from . import configurations, logarithm, rotations, screws, transforms, velocities
 
     specs: dict[str, Spec] = {}
-    for module in (rotations, logarithm, transforms, configurations):
+    for module in (rotations, logarithm, transforms, configurations, velocities, screws):
         for spec in module.SPECS:
             if spec.name in specs:
                 raise ValueError(f"two specs named {spec.name}")
