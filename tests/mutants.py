@@ -642,6 +642,282 @@ def worked_numbers_minus_p():
     return values
 
 
+# ------------------------------------------------------------------ notebook 5: twists and the adjoint
+
+
+def vec_to_se3_wrong_order(V):
+    """V read as (v, omega): [omega] from V[3:], V[:3] in the last column."""
+    V = np.asarray(V, dtype=float)
+    return slides.vec_to_se3(np.concatenate([V[3:], V[:3]]))
+
+
+def vec_to_se3_transposed_omega(V):
+    S = slides.vec_to_se3(V)
+    S[:3, :3] = S[:3, :3].T
+    return S
+
+
+def vec_to_se3_bottom_one(V):
+    """[V] built like a transformation: the bottom row [0, 0, 0, 1]."""
+    S = slides.vec_to_se3(V)
+    S[3, 3] = 1.0
+    return S
+
+
+def se3_to_vec_wrong_order(S):
+    V = slides.se3_to_vec(S)
+    return np.concatenate([V[3:], V[:3]])
+
+
+def se3_to_vec_above_diagonal(S):
+    """omega read from the entries above the diagonal: (S_23, S_31, S_12) = -omega."""
+    S = np.asarray(S, dtype=float)
+    return np.array([S[1, 2], S[2, 0], S[0, 1], S[0, 3], S[1, 3], S[2, 3]])
+
+
+def adjoint_R_p(T):
+    """R [p] where [p] R belongs."""
+    R, p = slides.trans_to_rp(T)
+    Ad = slides.adjoint(T)
+    Ad[3:, :3] = R @ slides.skew(p)
+    return Ad
+
+
+def adjoint_pR_transposed(T):
+    """([p] R)^T in the lower-left block."""
+    R, p = slides.trans_to_rp(T)
+    Ad = slides.adjoint(T)
+    Ad[3:, :3] = (slides.skew(p) @ R).T
+    return Ad
+
+
+def adjoint_v_omega(T):
+    """The adjoint of twists written (v, omega): [p] R in the top-right block."""
+    R, p = slides.trans_to_rp(T)
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3], Ad[3:, 3:], Ad[:3, 3:] = R, R, slides.skew(p) @ R
+    return Ad
+
+
+def adjoint_R_transposed(T):
+    """R^T on the diagonal (and in [p] R^T)."""
+    R, p = slides.trans_to_rp(T)
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3], Ad[3:, 3:], Ad[3:, :3] = R.T, R.T, slides.skew(p) @ R.T
+    return Ad
+
+
+def adjoint_of_the_inverse(T):
+    return slides.adjoint(slides.trans_inv(T))
+
+
+def twist_in_space_inverse(T_sb, V_b):
+    """Ad_(T_sb^-1) V_b: the change of frame the other way."""
+    return slides.adjoint(slides.trans_inv(T_sb)) @ np.asarray(V_b, dtype=float)
+
+
+def twist_in_space_wrong_order(T_sb, V_b):
+    """V_b read as (v, omega)."""
+    V_b = np.asarray(V_b, dtype=float)
+    return slides.adjoint(T_sb) @ np.concatenate([V_b[3:], V_b[:3]])
+
+
+def twist_in_space_no_p(T_sb, V_b):
+    """omega_s = R omega_b and v_s = R v_b: the p x omega_s term left out."""
+    R, _ = slides.trans_to_rp(T_sb)
+    V_b = np.asarray(V_b, dtype=float)
+    return np.concatenate([R @ V_b[:3], R @ V_b[3:]])
+
+
+# ------------------------------------------------------------------ notebook 6: screws, exp6, log6
+
+
+def screw_to_axis_cross_sign(q, s_hat, h):
+    """s_hat x q where -s_hat x q belongs."""
+    q, s_hat = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float)
+    if h == math.inf:
+        return np.concatenate([np.zeros(3), s_hat])
+    return np.concatenate([s_hat, np.cross(s_hat, q) + h * s_hat])
+
+
+def screw_to_axis_no_pitch(q, s_hat, h):
+    q, s_hat = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float)
+    if h == math.inf:
+        return np.concatenate([np.zeros(3), s_hat])
+    return np.concatenate([s_hat, -np.cross(s_hat, q)])
+
+
+def screw_to_axis_formula_at_infinity(q, s_hat, h):
+    """No case for h = inf: h s_hat is inf (and inf * 0 = nan)."""
+    q, s_hat = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.concatenate([s_hat, -np.cross(s_hat, q) + h * s_hat])
+
+
+def _exp6_with(S, G_of):
+    """exp6 with the translation G_of(K, theta, v) (and theta = 0 as a pure translation)."""
+    S = np.asarray(S, dtype=float)
+    W, u = S[:3, :3], S[:3, 3]
+    theta = float(np.linalg.norm(slides.unskew(W)))
+    if theta == 0.0:
+        return slides.rp_to_trans(np.eye(3), u)
+    K, v = W / theta, u / theta
+    return slides.rp_to_trans(slides.exp3(W), G_of(K, theta, v))
+
+
+def exp6_G_minus_sign(S):
+    """G(theta) = I theta - (1 - cos theta) [omega_hat] + (theta - sin theta) [omega_hat]^2: a wrong sign."""
+    return _exp6_with(S, lambda K, t, v: (np.eye(3) * t - (1 - math.cos(t)) * K + (t - math.sin(t)) * K @ K) @ v)
+
+
+def exp6_translation_without_G(S):
+    """The translation v theta, the last column as it is."""
+    return _exp6_with(S, lambda K, t, v: v * t)
+
+
+def exp6_not_divided(S):
+    """G(theta) applied to v theta instead of v."""
+    return _exp6_with(S, lambda K, t, v: (np.eye(3) * t + (1 - math.cos(t)) * K + (t - math.sin(t)) * K @ K) @ (v * t))
+
+
+def exp6_divides_by_zero(S):
+    """theta = ||omega|| always: 0/0 for a pure translation."""
+    S = np.asarray(S, dtype=float)
+    W, u = S[:3, :3], S[:3, 3]
+    theta = np.linalg.norm(slides.unskew(W))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        K, v = W / theta, u / theta
+        G = np.eye(3) * theta + (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K
+        return slides.rp_to_trans(slides.exp3(W), G @ v)
+
+
+def _log6_with(T, coefficient, log3=None, identity=None):
+    """log6 as G^-1(theta) p theta, with the coefficient 1/theta - cot(theta/2)/2 given and the log3 given."""
+    R, p = slides.trans_to_rp(T)
+    W = (log3 or slides.log3)(R)
+    theta = float(np.linalg.norm(slides.unskew(W)))
+    S = np.zeros((4, 4))
+    S[:3, 3] = p
+    if identity is not None and identity(theta):
+        return S
+    with np.errstate(invalid="ignore", divide="ignore"):
+        K = W / theta
+        v = (np.eye(3) / theta - K / 2 + coefficient(theta) * K @ K) @ p
+    S[:3, :3] = W
+    S[:3, 3] = v * theta
+    return S
+
+
+def log6_by_subtraction(T):
+    """1/theta - cot(theta/2)/2 by subtraction and no case for R = I: inf - inf = nan there."""
+    return _log6_with(T, lambda t: np.float64(1.0) / t - 0.5 / np.tan(np.float64(t) / 2))
+
+
+def log6_by_subtraction_exact_branch(T):
+    """The book's formula by subtraction, R = I tested exactly: right by meaning (the coefficient's lost digits
+    are multiplied by theta^2 in the result), so it passes; notebook 6 says why."""
+    return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), identity=lambda t: t == 0.0)
+
+
+def log6_threshold(T):
+    """A pure translation below theta = 1e-6 (Modern Robotics' NearZero): snaps small rotations."""
+    return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), identity=lambda t: t < 1e-6)
+
+
+def log6_modern_robotics(T):
+    """Modern Robotics' MatrixLog6 on its MatrixLog3 (exact trace tests, acos)."""
+    return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), log3=log3_modern_robotics,
+                      identity=lambda t: t == 0.0)
+
+
+def log6_translation_p(T):
+    """v theta = p: the pure translation's answer for every T."""
+    R, p = slides.trans_to_rp(T)
+    S = np.zeros((4, 4))
+    S[:3, :3], S[:3, 3] = slides.log3(R), p
+    return S
+
+
+def log6_not_times_theta(T):
+    """The last column v = G^-1(theta) p, not v theta."""
+    S = slides.log6(T)
+    theta = float(np.linalg.norm(slides.unskew(S[:3, :3])))
+    if theta > 0:
+        S[:3, 3] = S[:3, 3] / theta
+    return S
+
+
+def log6_half_sign(T):
+    """G^-1(theta) with + [omega_hat] / 2."""
+    R, p = slides.trans_to_rp(T)
+    W = slides.log3(R)
+    theta = float(np.linalg.norm(slides.unskew(W)))
+    S = np.zeros((4, 4))
+    S[:3, 3] = p
+    if theta == 0.0:
+        return S
+    K = W / theta
+    c = 1 / theta - 0.5 / math.tan(theta / 2)
+    S[:3, :3] = W
+    S[:3, 3] = (np.eye(3) + W / 2 + c * theta * K @ K) @ p
+    return S
+
+
+def _screw_values(S_theta_b=None, S_theta_s=None, T_half=None):
+    """The worked values of notebook 6, with the given ones replaced."""
+    T_sb = slides.rp_to_trans([[0, 0, 1], [0, -1, 0], [1, 0, 0]], [0, -2, 0])
+    T_sc = slides.rp_to_trans([[-1, 0, 0], [0, 0, 1], [0, 1, 0]], [-1, 1, 0])
+    S_b = slides.se3_to_vec(slides.log6(slides.trans_inv(T_sb) @ T_sc))
+    S_s = slides.se3_to_vec(slides.log6(T_sc @ slides.trans_inv(T_sb)))
+    values = {"S_theta_b": S_b, "S_theta_s": S_s}
+    given = {"S_theta_b": S_theta_b, "S_theta_s": S_theta_s}
+    values.update({k: v(T_sb, T_sc, S_b, S_s) for k, v in given.items() if v is not None})
+    # T_half from the student's own S_theta_b, as the notebook asks
+    values["T_half"] = (T_half(T_sb, T_sc, S_b, S_s) if T_half is not None
+                        else T_sb @ slides.exp6(slides.vec_to_se3(values["S_theta_b"] / 2)))
+    return values
+
+
+def screw_bc_frames_swapped():
+    return _screw_values(S_theta_b=lambda T_sb, T_sc, S_b, S_s: S_s, S_theta_s=lambda T_sb, T_sc, S_b, S_s: S_b)
+
+
+def screw_bc_reversed():
+    """log6(T_sc^-1 T_sb): the screw from {c} to {b}."""
+    return _screw_values(S_theta_b=lambda T_sb, T_sc, S_b, S_s: slides.se3_to_vec(slides.log6(slides.trans_inv(T_sc) @ T_sb)))
+
+
+def screw_bc_separate_interpolation():
+    """T_half from p halfway on the line and R halfway by log3: not the screw's halfway pose."""
+    def separate(T_sb, T_sc, S_b, S_s):
+        R_sb, p_sb = slides.trans_to_rp(T_sb)
+        R_sc, p_sc = slides.trans_to_rp(T_sc)
+        return slides.rp_to_trans(R_sb @ slides.exp3(slides.log3(R_sb.T @ R_sc) / 2), (p_sb + p_sc) / 2)
+    return _screw_values(T_half=separate)
+
+
+def _grasp(R_OG=None, p_OG=(0.0, 0.0, 0.12), wrong_order=False):
+    X_WO = slides.rp_to_trans(slides.rodrigues([0, 0, 1], math.pi / 3) @ slides.rodrigues([1, 0, 0], math.pi / 6),
+                              [0.5, 0.25, 0.1])
+    R = np.column_stack([[1, 0, 0], [0, 0, -1], [0, 1, 0]]) if R_OG is None else R_OG
+    X_OG = slides.rp_to_trans(R, p_OG)
+    return {"X_OG": X_OG, "X_WG": X_OG @ X_WO if wrong_order else X_WO @ X_OG}
+
+
+def grasp_pose_rows():
+    """x_G, y_G, z_G written as the rows of R_OG."""
+    return _grasp(R_OG=np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]]))
+
+
+def grasp_pose_left_handed():
+    """z_G = y_G x x_G: a left-handed frame."""
+    return _grasp(R_OG=np.column_stack([[1, 0, 0], [0, 0, -1], np.cross([0, 0, -1], [1, 0, 0])]))
+
+
+def grasp_pose_wrong_order():
+    return _grasp(wrong_order=True)
+
+
 # ------------------------------------------------------------------ as notebook cells
 
 _SLIDES_SOURCE = Path(slides.__file__).read_text()
@@ -664,8 +940,10 @@ def cell_source(function: str, implementation) -> str:
     )
     helpers = "".join(inspect.getsource(h) + "\n\n" for h in _helpers_of(implementation))
     code = prelude + "\n\n" + helpers + inspect.getsource(implementation)
-    if function == "worked_numbers":
-        names = ("T_bc", "T_cb", "T_sb_fixed", "T_sb_body")
+    from autograder.cases import SPECS
+
+    if SPECS[function].kind == "values":
+        names = [group.name for group in SPECS[function].groups]  # a values spec's groups are its variables
         return code + "\n\n_values = " + implementation.__name__ + "()\n" + "\n".join(
             f"{name} = _values[{name!r}]" for name in names) + "\n"
     return code + f"\n\n{function} = {implementation.__name__}\n"

@@ -46,7 +46,7 @@ def failing(result) -> set[str]:
 def with_mutant(function: str, implementation) -> dict:
     """The careful student's namespace with one function (or, for the worked numbers, the values) replaced."""
     namespace = namespace_of(slides)
-    if function == "worked_numbers":
+    if SPECS[function].kind == "values":
         namespace.update(implementation())
     else:
         namespace[function] = implementation
@@ -65,6 +65,12 @@ def _reference_namespace() -> dict:
     namespace["T_cb"] = rb.trans_inv(namespace["T_bc"])
     namespace["T_sb_fixed"] = np.array(rb.examples.SLIDE.T_sb_fixed)
     namespace["T_sb_body"] = np.array(rb.examples.SLIDE.T_sb_body)
+    namespace["twist_in_space"] = lambda T_sb, V_b: rb.adjoint(T_sb) @ np.asarray(V_b, dtype=float)
+    for spec in SPECS.values():
+        if spec.kind == "values" and spec.name != "worked_numbers":
+            for group in spec.groups:  # the spec's own expected values
+                (case, *_) = group.make(None)
+                namespace[group.name] = case.expected
     return namespace
 
 
@@ -78,7 +84,7 @@ def test_the_reference_gets_full_marks(seed):
 
 
 #: What each independent implementation needs the rubric to allow (scipy's Rotation computes the answers).
-ALLOWED = {with_scipy: ("scipy.spatial.transform",)}
+ALLOWED = {with_scipy: ("scipy.spatial.transform", "scipy.linalg.expm", "scipy.linalg.logm")}
 
 
 @pytest.mark.parametrize("module", [slides, quaternion, with_scipy], ids=lambda m: m.__name__.split(".")[-1])
@@ -86,7 +92,9 @@ def test_independent_correct_implementations_get_full_marks(module):
     results = grade(namespace_of(module), allowed=ALLOWED.get(module, ()))
     problems = {name: failing(r) for name, r in results.items() if failing(r)}
     assert problems == {}
-    assert sum(r.score for r in results.values()) == RUBRIC.total == 100
+    assert sum(r.score for r in results.values()) == RUBRIC.total == 200
+    for assignment in ("matrix_logarithm", "velocities_and_screws"):
+        assert sum(r.score for name, r in results.items() if SPECS[name].assignment == assignment) == 100
 
 
 def test_a_library_that_computes_the_answer_scores_zero_unless_the_rubric_allows_it():
@@ -105,6 +113,20 @@ def test_the_reference_used_by_a_student_scores_zero():
     for result in results.values():
         assert result.score == 0
         assert {g.failure.outcome.status for g in result.groups} == {"library"}
+
+
+def test_scipy_expm_in_exp6_scores_zero_unless_the_rubric_allows_it():
+    result = grade(namespace_of(with_scipy), names={"exp6"})["exp6"]
+    assert result.score == 0 and all("uses scipy.linalg.expm" in g.failure.reason for g in result.groups)
+    allowed = grade(namespace_of(with_scipy), names={"exp6"}, allowed=("scipy.linalg.expm",))["exp6"]
+    assert allowed.score == RUBRIC.function_points("exp6")
+
+
+def test_log6_by_subtraction_with_an_exact_branch_passes():
+    """The book's 1/theta - cot(theta/2)/2 by subtraction loses the coefficient's digits for small theta, but
+    log6's result multiplies them by theta^2: right by meaning to full precision (notebook 6, section 7)."""
+    result = grade(with_mutant("log6", m.log6_by_subtraction_exact_branch), names={"log6"})["log6"]
+    assert failing(result) == set()
 
 
 def test_a_general_matrix_inverse_passes_trans_inv():
@@ -140,6 +162,16 @@ ZERO_AXIS = "omega_hat came out 0: at theta = pi, R - R^T = 0"
 ZERO_DIVISION_AT_PI = "at theta = pi, sin(theta) = 0"
 NOT_SKEW = "a skew-symmetric matrix: build it from the vector"
 BOTTOM_ROW = "is again a transformation: its bottom row is exactly [0, 0, 0, 1]"
+
+ORDER = "Lynch & Park's twist is V = (omega, v), the angular part first"
+READ_AS_V_OMEGA = "you read V as (v, omega)"
+G_SIGN = "G(theta) has a wrong sign"
+P_ONLY = "your v theta is p, the answer for R = I (a pure translation)"
+SNAPPED_TRANSLATION = "your result is a pure translation (omega = 0), but this R is a rotation by a small angle"
+LOG6_NAN = "1/theta - cot(theta/2)/2 is inf - inf"
+LOG3_DIGITS = "that log3 loses digits near pi"
+LOG3_PI_SKIPPED = "has a theta = pi branch that works: it gives the right log for Rot((1, 2, 2)/3, pi)"
+RIGHT_STEP = "and that step is right: what is wrong is"
 
 #: mutant -> (function, implementation, {group that must fail: a phrase its hint must hold})
 MUTANTS = {
@@ -380,6 +412,113 @@ MUTANTS = {
     "transform_point rotates p too": ("transform_point", m.transform_point_rotates_p, {
         "slide examples": "your result is R (x + p)", "random": "your result is R (x + p)",
         "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    # ---------------------------------------------------------------- notebook 5
+    "vec_to_se3 reads V as (v, omega)": ("vec_to_se3", m.vec_to_se3_wrong_order, {
+        "slide examples": READ_AS_V_OMEGA, "random": READ_AS_V_OMEGA, "omega = 0 (a pure translation)": ORDER,
+        "v = 0 (a pure rotation)": ORDER, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "vec_to_se3 with [omega]^T": ("vec_to_se3", m.vec_to_se3_transposed_omega, {
+        "slide examples": "[omega]^T = -[omega]", "random": "[omega]^T = -[omega]",
+        "v = 0 (a pure rotation)": "[omega]^T = -[omega]", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "vec_to_se3 with the bottom row of a transform": ("vec_to_se3", m.vec_to_se3_bottom_one, {
+        "slide examples": "[V] is in se(3), not SE(3)", "random": "[V] is in se(3), not SE(3)",
+        "omega = 0 (a pure translation)": "[V] is in se(3), not SE(3)", "v = 0 (a pure rotation)": "[V] is in se(3)",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "se3_to_vec returns (v, omega)": ("se3_to_vec", m.se3_to_vec_wrong_order, {
+        "slide examples": ORDER, "random": ORDER, "omega = 0 (a pure translation)": ORDER,
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "se3_to_vec reads above the diagonal": ("se3_to_vec", m.se3_to_vec_above_diagonal, {
+        "slide examples": "your omega is -omega", "random": "your omega is -omega",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "adjoint with R [p]": ("adjoint", m.adjoint_R_p, {
+        # (not "R = I": there R [p] = [p] R, and not p = 0)
+        "slide examples": "your lower-left block is R [p]", "random": "your lower-left block is R [p]",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "adjoint with ([p] R)^T": ("adjoint", m.adjoint_pR_transposed, {
+        "slide examples": "([p] R)^T", "random": "([p] R)^T", "R = I (a pure translation)": "([p] R)^T",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "adjoint of twists written (v, omega)": ("adjoint", m.adjoint_v_omega, {
+        "slide examples": "in the top-right block", "random": "in the top-right block",
+        "R = I (a pure translation)": "in the top-right block", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS}),
+    "adjoint with R^T": ("adjoint", m.adjoint_R_transposed, {
+        "slide examples": "your diagonal blocks are R^T", "random": "your diagonal blocks are R^T",
+        "p = 0 (a pure rotation)": "your diagonal blocks are R^T", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS}),
+    "adjoint of T^-1": ("adjoint", m.adjoint_of_the_inverse, {
+        "slide examples": "this is Ad_(T^-1)", "random": "this is Ad_(T^-1)", "p = 0 (a pure rotation)": "Ad_(T^-1)",
+        "R = I (a pure translation)": "this is Ad_(T^-1)", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS}),
+    "twist_in_space with Ad_(T_sb^-1)": ("twist_in_space", m.twist_in_space_inverse, {
+        "slide examples": "this is Ad_(T_sb^-1) V_b", "random": "this is Ad_(T_sb^-1) V_b",
+        "v_b = 0 (a pure rotation)": "this is Ad_(T_sb^-1) V_b", "R_sb = I (a pure translation)": "Ad_(T_sb^-1) V_b",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "twist_in_space reads V_b as (v, omega)": ("twist_in_space", m.twist_in_space_wrong_order, {
+        "slide examples": "you read V_b as (v, omega)", "random": "you read V_b as (v, omega)",
+        "T_sb = I": "you read V_b as (v, omega)", "v_b = 0 (a pure rotation)": "you read V_b as (v, omega)",
+        "R_sb = I (a pure translation)": "you read V_b as (v, omega)", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS}),
+    "twist_in_space without p x omega": ("twist_in_space", m.twist_in_space_no_p, {
+        "slide examples": "is missing", "random": "the term [p] R omega_b = p x (R omega_b) is missing",
+        "v_b = 0 (a pure rotation)": "is missing", "R_sb = I (a pure translation)": "is missing",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    # ---------------------------------------------------------------- notebook 6
+    "screw_to_axis with s_hat x q": ("screw_to_axis", m.screw_to_axis_cross_sign, {
+        "slide examples": "the sign of the cross product", "random": "the sign of the cross product",
+        "h = 0 (a pure rotation)": "the sign of the cross product", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS}),
+    "screw_to_axis without the pitch": ("screw_to_axis", m.screw_to_axis_no_pitch, {
+        "slide examples": "the pitch term h s_hat is missing", "random": "the pitch term h s_hat is missing",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "screw_to_axis with the formula at h = inf": ("screw_to_axis", m.screw_to_axis_formula_at_infinity, {
+        "h = infinity (a pure translation)": "inf * 0 = nan"}),
+    "exp6 with a wrong sign in G": ("exp6", m.exp6_G_minus_sign, {
+        "slide examples": G_SIGN, "random": G_SIGN, "h = 0 (a pure rotation)": G_SIGN, "theta = pi": G_SIGN,
+        "theta > pi": G_SIGN, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "exp6 without G": ("exp6", m.exp6_translation_without_G, {
+        "slide examples": "your translation is v theta", "random": "your translation is v theta",
+        "h = 0 (a pure rotation)": "your translation is v theta", "theta = pi": "your translation is v theta",
+        "theta > pi": "your translation is v theta", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "exp6 with G applied to v theta": ("exp6", m.exp6_not_divided, {
+        "slide examples": "G(theta) (v theta)", "random": "G(theta) (v theta)", "h = 0 (a pure rotation)": "(v theta)",
+        "theta = pi": "G(theta) (v theta)", "theta > pi": "G(theta) (v theta)", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS}),
+    "exp6 divides by theta = 0": ("exp6", m.exp6_divides_by_zero, {
+        "omega = 0 (a pure translation)": "theta = ||omega|| = 0 and dividing by it is 0/0",
+        "[S] theta = 0": "e^0 = I", "integer input": "this is not about integer inputs",
+        "lists and tuples": "this is not about lists and tuples"}),
+    "log6 by subtraction, no case for R = I": ("log6", m.log6_by_subtraction, {
+        "R = I (a pure translation)": LOG6_NAN, "T = I": LOG6_NAN, "integer input": NOT_INTEGERS}),
+    "log6 with a threshold (NearZero)": ("log6", m.log6_threshold, {"tiny theta": SNAPPED_TRANSLATION}),
+    "log6 as Modern Robotics' MatrixLog6": ("log6", m.log6_modern_robotics, {
+        "theta = pi about other axes": LOG3_PI_SKIPPED, "tiny theta": SNAPPED_TRANSLATION,
+        "theta just below pi": LOG3_DIGITS}),
+    "log6 with v theta = p": ("log6", m.log6_translation_p, {
+        "slide examples": P_ONLY, "random": P_ONLY, "theta = pi about x, y, z": P_ONLY,
+        "theta = pi about other axes": P_ONLY, "theta near pi": P_ONLY, "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS, "tiny theta": "If a test like theta < eps chose the pure-translation branch",
+        "theta just below pi": P_ONLY}),
+    "log6 returns v, not v theta": ("log6", m.log6_not_times_theta, {
+        "slide examples": "not v theta", "random": "not v theta", "theta = pi about x, y, z": "not v theta",
+        "theta = pi about other axes": "not v theta", "theta near pi": "not v theta", "integer input": NOT_INTEGERS,
+        "lists and tuples": NOT_LISTS, "tiny theta": "not v theta", "theta just below pi": "not v theta"}),
+    "log6 with + [omega] / 2": ("log6", m.log6_half_sign, {
+        "slide examples": "the sign of the [omega_hat] / 2 term", "random": "the sign of the [omega_hat] / 2 term",
+        "theta = pi about x, y, z": "[omega_hat] / 2", "theta = pi about other axes": "[omega_hat] / 2",
+        "theta near pi": "[omega_hat] / 2", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS,
+        "tiny theta": "[omega_hat] / 2", "theta just below pi": "[omega_hat] / 2"}),
+    "screw_bc in the wrong frames": ("screw_bc", m.screw_bc_frames_swapped, {
+        "S_theta_b": "this is S_s theta, the screw in the fixed frame",
+        "S_theta_s": "this is S_b theta, the screw in the body frame", "T_half": RIGHT_STEP}),
+    "screw_bc from {c} to {b}": ("screw_bc", m.screw_bc_reversed, {
+        "S_theta_b": "this takes {c} to {b}", "T_half": RIGHT_STEP}),
+    "screw_bc with p and R interpolated apart": ("screw_bc", m.screw_bc_separate_interpolation, {
+        "T_half": "this is the separate interpolation of p and R"}),
+    "grasp_pose with x_G, y_G, z_G as rows": ("grasp_pose", m.grasp_pose_rows, {
+        "X_OG": "your rotation block is R_OG^T", "X_WG": RIGHT_STEP}),
+    "grasp_pose left-handed": ("grasp_pose", m.grasp_pose_left_handed, {
+        "X_OG": "the frame is left-handed", "X_WG": RIGHT_STEP}),
+    "grasp_pose composed in the wrong order": ("grasp_pose", m.grasp_pose_wrong_order, {
+        "X_WG": "this is X_OG X_WO, the factors in the wrong order"}),
 }
 
 
@@ -422,6 +561,18 @@ DIAGNOSES = [
     "your result multiplies by w", "no Euclidean coordinates, so no value is right",
     "with integer inputs the call raises", "T^-1 applied to x", "the rotation is missing", "your result is R (x + p)",
     "the result must have shape (3, 3)", NOT_HALVED, "whose subscripts do not chain",
+    # the second assignment
+    READ_AS_V_OMEGA, ORDER, "[omega]^T = -[omega]", "[V] is in se(3), not SE(3)", "your omega is -omega",
+    "your lower-left block is R [p]", "([p] R)^T", "in the top-right block", "your diagonal blocks are R^T",
+    "this is Ad_(T^-1)", "this is Ad_(T_sb^-1) V_b", "you read V_b as (v, omega)",
+    "the term [p] R omega_b = p x (R omega_b) is missing", "the sign of the cross product",
+    "the pitch term h s_hat is missing", "inf * 0 = nan", G_SIGN, "your translation is v theta", "G(theta) (v theta)",
+    "theta = ||omega|| = 0 and dividing by it is 0/0", "e^0 = I", LOG6_NAN, SNAPPED_TRANSLATION, LOG3_PI_SKIPPED,
+    LOG3_DIGITS, P_ONLY, "If a test like theta < eps chose the pure-translation branch", "not v theta",
+    "the sign of the [omega_hat] / 2 term", "this is S_s theta, the screw in the fixed frame",
+    "this is S_b theta, the screw in the body frame", "this takes {c} to {b}", RIGHT_STEP,
+    "this is the separate interpolation of p and R", "your rotation block is R_OG^T", "the frame is left-handed",
+    "this is X_OG X_WO, the factors in the wrong order",
 ]
 
 
@@ -461,4 +612,4 @@ def test_the_issue_cases_no_longer_name_a_cause_the_student_does_not_have():
 
 
 def test_the_corpus_is_large_enough():
-    assert len(MUTANTS) >= 80
+    assert len(MUTANTS) >= 110

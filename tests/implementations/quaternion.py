@@ -126,3 +126,69 @@ T_cb = trans_inv(T_bc)
 _T = np.array([[0.0, -1, 0, 0], [1, 0, 0, 2], [0, 0, 1, 0], [0, 0, 0, 1]])
 T_sb_fixed = displace_fixed(_T_sb, _T)
 T_sb_body = displace_body(_T_sb, _T)
+
+
+# ------------------------------------------------------------------ notebooks 05 and 06, by other routes
+
+
+def vec_to_se3(V):
+    omega, v = np.asarray(V, dtype=float)[:3], np.asarray(V, dtype=float)[3:]
+    return np.vstack([np.column_stack([skew(omega), v]), np.zeros((1, 4))])
+
+
+def se3_to_vec(S):
+    S = np.array(S, dtype=float)
+    return np.concatenate([unskew(S[:3, :3]), S[:3, 3]])
+
+
+def adjoint(T):
+    """Column k of Ad_T is the twist of T [e_k] T^-1 (Lynch & Park: [Ad_T V] = T [V] T^-1)."""
+    T = np.asarray(T, dtype=float)
+    T_inv = trans_inv(T)
+    return np.column_stack([se3_to_vec(T @ vec_to_se3(e) @ T_inv) for e in np.eye(6)])
+
+
+def twist_in_space(T_sb, V_b):
+    T_sb = np.asarray(T_sb, dtype=float)
+    return se3_to_vec(T_sb @ vec_to_se3(V_b) @ trans_inv(T_sb))
+
+
+def screw_to_axis(q, s_hat, h):
+    s_hat = np.asarray(s_hat, dtype=float)
+    if np.isinf(h):
+        return np.concatenate([[0.0, 0.0, 0.0], s_hat])
+    return np.concatenate([s_hat, np.cross(np.asarray(q, dtype=float), s_hat) + float(h) * s_hat])
+
+
+def exp6(S):
+    """p = (I - R)(omega_hat x v) + omega_hat omega_hat^T v theta: G(theta) v in closed form (Lynch & Park 3.3.3)."""
+    S = np.asarray(S, dtype=float)
+    w, u = unskew(S[:3, :3]), S[:3, 3]
+    theta = math.sqrt(float(w @ w))
+    if theta == 0:
+        return rp_to_trans(np.eye(3), u)
+    omega_hat, v = w / theta, u / theta
+    R = exp3(S[:3, :3])
+    return rp_to_trans(R, (np.eye(3) - R) @ np.cross(omega_hat, v) + omega_hat * (omega_hat @ v) * theta)
+
+
+def log6(T):
+    """v from G(theta) v = p, solved by numpy (G(theta) is invertible for 0 < theta < 2 pi)."""
+    R, p = trans_to_rp(T)
+    w = unskew(log3(R))
+    theta = math.sqrt(float(w @ w))
+    if theta == 0:
+        return vec_to_se3(np.concatenate([[0.0, 0.0, 0.0], p]))
+    K = skew(w / theta)
+    # 1 - cos(theta) as 2 sin^2(theta/2): by subtraction it is 0 below theta = 1e-8, and the solve would lose
+    # the first-order term -[omega_hat] theta / 2 of v theta
+    G = np.eye(3) * theta + 2 * math.sin(theta / 2) ** 2 * K + (theta - math.sin(theta)) * K @ K
+    return vec_to_se3(np.concatenate([w, np.linalg.solve(G, p) * theta]))
+
+
+S_theta_b = se3_to_vec(log6(trans_inv(_T_sb) @ _T_sc))
+S_theta_s = adjoint(_T_sb) @ S_theta_b
+T_half = exp6(vec_to_se3(S_theta_s / 2)) @ _T_sb
+_X_WO = rp_to_trans(exp3(skew([0, 0, math.pi / 3])) @ exp3(skew([math.pi / 6, 0, 0])), [0.5, 0.25, 0.1])
+X_OG = np.array([[1.0, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0.12], [0, 0, 0, 1]])
+X_WG = _X_WO @ X_OG

@@ -106,3 +106,78 @@ T_cb = trans_inv(T_bc)
 _T = rp_to_trans(np.eye(3), [0, 2, 0]) @ rp_to_trans(np.round(rodrigues([0, 0, 1], math.pi / 2), 12), [0, 0, 0])
 T_sb_fixed = displace_fixed(_T_sb, _T)
 T_sb_body = displace_body(_T_sb, _T)
+
+
+# ------------------------------------------------------------------ notebooks 05 and 06 (Lynch & Park 3.2-3.3)
+
+
+def vec_to_se3(V):
+    V = np.asarray(V, dtype=float)
+    S = np.zeros((4, 4))
+    S[:3, :3] = skew(V[:3])
+    S[:3, 3] = V[3:]
+    return S
+
+
+def se3_to_vec(S):
+    S = np.asarray(S, dtype=float)
+    return np.array([S[2, 1], S[0, 2], S[1, 0], S[0, 3], S[1, 3], S[2, 3]])
+
+
+def adjoint(T):
+    R, p = trans_to_rp(T)
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3] = R
+    Ad[3:, 3:] = R
+    Ad[3:, :3] = skew(p) @ R
+    return Ad
+
+
+def twist_in_space(T_sb, V_b):
+    return adjoint(T_sb) @ np.asarray(V_b, dtype=float)
+
+
+def screw_to_axis(q, s_hat, h):
+    q, s_hat, h = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float), float(h)
+    if h == math.inf:
+        return np.concatenate([np.zeros(3), s_hat])
+    return np.concatenate([s_hat, -np.cross(s_hat, q) + h * s_hat])
+
+
+def exp6(S):
+    S = np.asarray(S, dtype=float)
+    W, u = S[:3, :3], S[:3, 3]
+    theta = float(np.linalg.norm(unskew(W)))
+    if theta == 0.0:  # omega = 0: a pure translation by v theta
+        return rp_to_trans(np.eye(3), u)
+    K, v = W / theta, u / theta
+    G = np.eye(3) * theta + (1 - math.cos(theta)) * K + (theta - math.sin(theta)) * K @ K
+    return rp_to_trans(rodrigues(unskew(K), theta), G @ v)
+
+
+def log6(T):
+    R, p = trans_to_rp(T)
+    W = log3(R)
+    theta = float(np.linalg.norm(unskew(W)))
+    S = np.zeros((4, 4))
+    S[:3, 3] = p
+    if theta == 0.0:  # R = I: a pure translation
+        return S
+    K = W / theta
+    if theta < 1e-2:  # 1/theta - cot(theta/2)/2 by its series: no cancellation
+        c = theta / 12 + theta**3 / 720 + theta**5 / 30240
+    else:
+        c = 1 / theta - 0.5 / math.tan(theta / 2)
+    v = (np.eye(3) / theta - K / 2 + c * K @ K) @ p
+    S[:3, :3] = W
+    S[:3, 3] = v * theta
+    return S
+
+
+# the worked values of notebook 06
+S_theta_b = se3_to_vec(log6(trans_inv(_T_sb) @ _T_sc))
+S_theta_s = se3_to_vec(log6(_T_sc @ trans_inv(_T_sb)))
+T_half = _T_sb @ exp6(vec_to_se3(S_theta_b / 2))
+_X_WO = rp_to_trans(rodrigues([0, 0, 1], math.pi / 3) @ rodrigues([1, 0, 0], math.pi / 6), [0.5, 0.25, 0.1])
+X_OG = rp_to_trans(np.column_stack([[1, 0, 0], [0, 0, -1], np.cross([1, 0, 0], [0, 0, -1])]), [0, 0, 0.12])
+X_WG = _X_WO @ X_OG
