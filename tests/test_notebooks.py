@@ -11,11 +11,15 @@ import pytest
 from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError
 
-from autograder.course import ASSIGNMENT, ROOT
+from autograder.course import ASSIGNMENTS, assignment_of, release_dir, source_dir
 
-SOLUTIONS = ROOT / "solutions" / ASSIGNMENT
-RELEASE = ROOT / "notebooks" / ASSIGNMENT
-STEMS = ["01_exponential_coordinates", "02_matrix_logarithm", "03_homogeneous_transforms", "04_using_transforms"]
+#: Every notebook of the course, both assignments.
+STEMS = [stem for stems in ASSIGNMENTS.values() for stem in stems]
+
+
+def path_of(stem: str, release: bool = False):
+    folder = (release_dir if release else source_dir)(assignment=assignment_of(stem))
+    return folder / f"{stem}.ipynb"
 
 
 def run(path, allow_errors: bool, tmp_path, monkeypatch):
@@ -50,7 +54,7 @@ def text_of(cell) -> str:
 @pytest.mark.parametrize("stem", STEMS)
 def test_each_solution_notebook_runs_clean_with_every_check_passing(stem, tmp_path, monkeypatch, capsys):
     try:
-        notebook, seconds = run(SOLUTIONS / f"{stem}.ipynb", False, tmp_path, monkeypatch)
+        notebook, seconds = run(path_of(stem), False, tmp_path, monkeypatch)
     except CellExecutionError as error:
         pytest.fail(f"{stem} raised: {str(error)[:2000]}")
     with capsys.disabled():
@@ -71,7 +75,7 @@ def test_each_solution_notebook_runs_clean_with_every_check_passing(stem, tmp_pa
 
 @pytest.mark.parametrize("stem", STEMS)
 def test_each_release_notebook_errs_only_in_its_stubs_and_checks(stem, tmp_path, monkeypatch):
-    notebook, _ = run(RELEASE / f"{stem}.ipynb", True, tmp_path, monkeypatch)
+    notebook, _ = run(path_of(stem, release=True), True, tmp_path, monkeypatch)
     for index, name in errors(notebook):
         meta = notebook.cells[index].metadata.get("nbgrader", {})
         assert meta.get("solution") or meta.get("grade"), f"cell {index} raised {name}: {notebook.cells[index].source[:120]}"
