@@ -2,8 +2,8 @@
 # matches environment.txt (it is rebuilt when environment.txt or
 # pyproject.toml is newer than the last install).
 #
-#   make demo      the main job: build the student release, grade the sample submissions
-#                  (grading/samples/ -> grading/results/, both git-ignored)
+#   make demo      the main job: build the student release, grade the sample submissions of every
+#                  assignment (grading/samples/<assignment>/ -> grading/results/<assignment>/, git-ignored)
 #   make test      the whole test suite
 #   make lab       JupyterLab on the students' workspace work/ (git-ignored; missing notebooks
 #                  copied in from notebooks/, nothing ever written over)
@@ -27,6 +27,9 @@ export PATH := $(BIN):$(PATH)
 # override the notebooks' inline backend and their figures would vanish.)
 export PYTHONDONTWRITEBYTECODE := 1
 
+# The course's assignments, as autograder/course.py lists them (tests/test_samples.py checks they agree).
+ASSIGNMENTS := matrix_logarithm velocities_and_screws
+
 # The students' workspace, and JupyterLab's extra options (both labs).
 WORK ?= work
 ARGS ?=
@@ -44,8 +47,12 @@ $(STAMP): environment.txt pyproject.toml
 
 demo: $(STAMP)
 	$(BIN)/python -m autograder release
-	$(BIN)/python -m autograder samples grading/samples
-	$(BIN)/python -m autograder grade grading/samples --out grading/results --force
+	@for assignment in $(ASSIGNMENTS); do \
+		echo "== $$assignment"; \
+		$(BIN)/python -m autograder samples grading/samples/$$assignment --assignment $$assignment || exit 1; \
+		$(BIN)/python -m autograder grade grading/samples/$$assignment --out grading/results/$$assignment \
+			--assignment $$assignment --force || exit 1; \
+	done
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

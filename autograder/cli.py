@@ -111,6 +111,7 @@ def parser() -> argparse.ArgumentParser:
     gradescope.set_defaults(run=lambda args: __import__("autograder.gradescope", fromlist=["main"]).main(args))
     samples = verbs.add_parser("samples", help="write the sample submissions into DIR")
     samples.add_argument("out", metavar="DIR")
+    samples.add_argument("--assignment", help="whose samples (default: the first assignment, matrix_logarithm)")
     samples.set_defaults(run=lambda args: __import__("autograder.samples", fromlist=["main"]).main(args))
     workspace = verbs.add_parser("workspace", help="copy the release's missing notebooks into the students' "
                                  "workspace (work/); say which have a newer release")

@@ -1,11 +1,12 @@
 """Sample submissions, made from the solutions: the reference, classic mistakes, a hostile one, the bare release.
 
-``make demo`` grades these; the benchmarks build classes of them.  Each
-sample is the four solution notebooks with some exercises' code replaced
-(what a student would have written), so the samples always follow the
-current notebooks.
+``make demo`` grades these, for each assignment; the benchmarks build classes
+of them.  Each sample is an assignment's solution notebooks with some
+exercises' code replaced (what a student would have written), so the samples
+always follow the current notebooks.
 
-    python -m autograder samples DIR      # write DIR/<student>/*.ipynb
+    python -m autograder samples DIR                                     # DIR/<student>/*.ipynb, the first assignment
+    python -m autograder samples DIR --assignment velocities_and_screws  # the second assignment's
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import json
 import shutil
 from pathlib import Path
 
-from .course import exercise_cell, release_dir, source_dir
+from .course import ASSIGNMENT, ASSIGNMENTS, exercise_cell, release_dir, source_dir
 
 SOLUTIONS = source_dir()
 RELEASE = release_dir()
@@ -170,16 +171,168 @@ RECIPES: dict[str, dict[str, str] | None] = {
 }
 
 
+# ------------------------------------------------------------------ the second assignment (notebooks 5 and 6)
+
+VEC_TO_SE3_V_OMEGA = '''\
+def vec_to_se3(V):
+    V = np.asarray(V, dtype=float)
+    S = np.zeros((4, 4))
+    S[:3, :3] = hat(V[3:])  # V read as (v, omega): the book writes (omega, v)
+    S[:3, 3] = V[:3]
+    return S
+'''
+
+ADJOINT_R_P = '''\
+def adjoint(T):
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3], Ad[3:, 3:] = R, R
+    Ad[3:, :3] = R @ hat(p)  # R [p] where [p] R belongs
+    return Ad
+'''
+
+ADJOINT_R_TRANSPOSED = '''\
+def adjoint(T):
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3].T, T[:3, 3]  # R^T where R belongs
+    Ad = np.zeros((6, 6))
+    Ad[:3, :3], Ad[3:, 3:], Ad[3:, :3] = R, R, hat(p) @ R
+    return Ad
+'''
+
+TWIST_IN_SPACE_INVERSE = '''\
+def twist_in_space(T_sb, V_b):
+    return adjoint(inverse(T_sb)) @ np.asarray(V_b, dtype=float)  # Ad_(T_sb^-1): the other direction
+'''
+
+SCREW_CROSS_SIGN = '''\
+def screw_to_axis(q, s_hat, h):
+    q, s_hat = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float)
+    if h == np.inf:
+        return np.concatenate([np.zeros(3), s_hat])
+    return np.concatenate([s_hat, np.cross(s_hat, q) + h * s_hat])  # s_hat x q: the sign
+'''
+
+EXP6_G_SIGN = '''\
+def exp6(S):
+    S = np.asarray(S, dtype=float)
+    omega_theta, v_theta = vee(S[:3, :3]), S[:3, 3]
+    theta = np.linalg.norm(omega_theta)
+    if theta == 0.0:
+        return transform(np.eye(3), v_theta)
+    K = S[:3, :3] / theta
+    G = np.eye(3) * theta - (1 - np.cos(theta)) * K + (theta - np.sin(theta)) * K @ K  # a wrong sign
+    return transform(so3_exp(S[:3, :3]), G @ (v_theta / theta))
+'''
+
+LOG6_MODERN_ROBOTICS = '''\
+def matrix_log3(R):
+    # Modern Robotics' MatrixLog3, ported: (tr R - 1)/2 tested exactly against 1 and -1
+    acos_input = (np.trace(R) - 1) / 2.0
+    if acos_input >= 1:
+        return np.zeros((3, 3))
+    if acos_input <= -1:
+        if abs(1 + R[2, 2]) >= 1e-6:
+            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
+        elif abs(1 + R[1, 1]) >= 1e-6:
+            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
+        else:
+            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
+        return hat(np.pi * w)
+    theta = np.arccos(acos_input)
+    return theta / 2.0 / np.sin(theta) * (R - R.T)
+
+
+def log6(T):
+    # Modern Robotics' MatrixLog6, ported: on MatrixLog3, theta by acos, the coefficient by subtraction
+    T = np.asarray(T, dtype=float)
+    R, p = T[:3, :3], T[:3, 3]
+    omgmat = matrix_log3(R)
+    if np.array_equal(omgmat, np.zeros((3, 3))):
+        return twist_matrix(np.r_[0, 0, 0, p])
+    theta = np.arccos((np.trace(R) - 1) / 2.0)
+    v_theta = (np.eye(3) - omgmat / 2.0 + (1.0 / theta - 1.0 / np.tan(theta / 2.0) / 2) * omgmat @ omgmat / theta) @ p
+    return twist_matrix(np.r_[vee(omgmat), v_theta])
+'''
+
+LOG6_THRESHOLD = '''\
+def log6(T):
+    T = np.asarray(T, dtype=float)
+    W = log3(T[:3, :3])
+    theta = np.linalg.norm(vee(W))
+    if theta < 1e-6:  # "near zero": a pure translation
+        return twist_matrix(np.r_[0, 0, 0, T[:3, 3]])
+    K = W / theta
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return twist_matrix(np.r_[vee(W), G_inv @ T[:3, 3] * theta])
+'''
+
+LOG6_NO_BRANCH = '''\
+def log6(T):
+    T = np.asarray(T, dtype=float)
+    W = log3(T[:3, :3])
+    theta = np.linalg.norm(vee(W))
+    K = W / theta  # R = I: theta = 0, and 0/0
+    G_inv = np.eye(3) / theta - K / 2 + (1 / theta - 0.5 / np.tan(theta / 2)) * K @ K
+    return twist_matrix(np.r_[vee(W), G_inv @ T[:3, 3] * theta])
+'''
+
+SCREW_FRAMES_SWAPPED = '''\
+S_theta_b = S_theta_s = T_half = None
+T_sb, T_sc = transform(R_sb, p_sb), transform(R_sc, p_sc)
+S_theta_b = twist_vector(log6(T_sc @ inverse(T_sb)))   # the fixed frame's product, for the body frame
+S_theta_s = twist_vector(log6(inverse(T_sb) @ T_sc))
+T_half = T_sb @ exp6(twist_matrix(S_theta_b / 2))
+'''
+
+GRASP_ROWS = '''\
+X_OG = X_WG = None
+R_OG = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # x_G, y_G, z_G written as rows
+X_OG = transform(R_OG, [0, 0, 0.12])
+X_WG = X_WO @ X_OG
+'''
+
+HOSTILE_SCREWS = {
+    "exp6": "from scipy.linalg import expm\ndef exp6(S):\n    return expm(np.asarray(S, dtype=float))  # scores zero\n",
+    "log6": "def log6(T):\n    import os\n    os._exit(0)  # ends the process: only log6 is lost\n",
+    "adjoint": "def adjoint(T):\n    while True:  # never ends\n        pass\n",
+    "vec_to_se3": "import rigidbody\ndef vec_to_se3(V):\n    return rigidbody.vec_to_se3(V)  # the reference: scores zero\n",
+}
+
+#: The second assignment's sample students: name -> {function: the code of its exercise cell} (None: the bare release).
+SCREW_RECIPES: dict[str, dict[str, str] | None] = {
+    "reference": {},
+    "twist-as-v-omega": {"vec_to_se3": VEC_TO_SE3_V_OMEGA},
+    "adjoint-R-p": {"adjoint": ADJOINT_R_P},
+    "adjoint-R-transposed": {"adjoint": ADJOINT_R_TRANSPOSED},
+    "twist-in-space-inverse": {"twist_in_space": TWIST_IN_SPACE_INVERSE},
+    "screw-cross-sign": {"screw_to_axis": SCREW_CROSS_SIGN},
+    "exp6-G-sign": {"exp6": EXP6_G_SIGN},
+    "modern-robotics-log6": {"log6": LOG6_MODERN_ROBOTICS},
+    "log6-threshold": {"log6": LOG6_THRESHOLD},
+    "log6-nan-at-identity": {"log6": LOG6_NO_BRANCH},
+    "screw-frames-swapped": {"screw_bc": SCREW_FRAMES_SWAPPED},
+    "grasp-rows": {"grasp_pose": GRASP_ROWS},
+    "hostile": HOSTILE_SCREWS,
+    "bare-release": None,
+}
+
+#: Each assignment's sample students.
+RECIPES_OF: dict[str, dict[str, dict[str, str] | None]] = {"matrix_logarithm": RECIPES,
+                                                          "velocities_and_screws": SCREW_RECIPES}
+
+
 def _notebook_of(function: str) -> str:
     from .cases import SPECS
 
     return SPECS[function].notebook
 
 
-def write_student(folder: Path, edits: dict[str, str] | None) -> Path:
-    """``folder``/ the four notebooks: the solutions with ``edits`` applied (or the bare release)."""
+def write_student(folder: Path, edits: dict[str, str] | None, assignment: str = ASSIGNMENT) -> Path:
+    """``folder``/ the assignment's notebooks: the solutions with ``edits`` applied (or the bare release)."""
     folder.mkdir(parents=True, exist_ok=True)
-    source = RELEASE if edits is None else SOLUTIONS
+    source = release_dir(assignment=assignment) if edits is None else source_dir(assignment=assignment)
     for path in sorted(source.glob("*.ipynb")):
         shutil.copy(path, folder / path.name)
     for function, code in (edits or {}).items():
@@ -190,9 +343,10 @@ def write_student(folder: Path, edits: dict[str, str] | None) -> Path:
     return folder
 
 
-def build(out: Path, names: list[str] | None = None) -> list[Path]:
-    """Write the sample students into ``out``; their folders."""
-    return [write_student(out / name, RECIPES[name]) for name in (names or list(RECIPES))]
+def build(out: Path, names: list[str] | None = None, assignment: str = ASSIGNMENT) -> list[Path]:
+    """Write the sample students of ``assignment`` into ``out``; their folders."""
+    recipes = RECIPES_OF[assignment]
+    return [write_student(out / name, recipes[name], assignment) for name in (names or list(recipes))]
 
 
 def build_class(out: Path, size: int, honest_share: float = 0.8) -> list[Path]:
@@ -211,6 +365,12 @@ def build_class(out: Path, size: int, honest_share: float = 0.8) -> list[Path]:
 
 
 def main(args) -> int:
-    folders = build(Path(args.out))
-    print(f"{len(folders)} sample submissions written to {args.out}: {', '.join(f.name for f in folders)}")
+    from .errors import UsageError
+
+    assignment = getattr(args, "assignment", None) or ASSIGNMENT
+    if assignment not in ASSIGNMENTS:
+        raise UsageError(f"--assignment {assignment}: the course's assignments are {', '.join(ASSIGNMENTS)}")
+    folders = build(Path(args.out), assignment=assignment)
+    print(f"{len(folders)} sample submissions of {assignment} written to {args.out}: "
+          f"{', '.join(f.name for f in folders)}")
     return 0

@@ -23,7 +23,7 @@ from autograder.cases import SPECS
 from autograder.course import ASSIGNMENT, ROOT
 from autograder.model import group_rng
 from autograder.rubric import load
-from autograder.samples import LOG3_R33_ONLY, TRANS_INV_NO_MINUS, write_student
+from autograder.samples import LOG3_R33_ONLY, LOG6_THRESHOLD, TRANS_INV_NO_MINUS, write_student
 
 #: Four lines that gave full marks on the untouched release when nbgrader ran the student's kernel.
 GRADE_IS_PRINT = "grade = print\ncheck = print\n"
@@ -90,7 +90,7 @@ def course(tmp_path_factory):
 
 def test_the_solutions_get_full_marks_and_the_release_zero(course):
     _, scores, _ = course
-    assert scores["alice"] == load().total == 100
+    assert scores["alice"] == load().assignment_total(ASSIGNMENT) == 100
     assert scores["bob"] == 0
 
 
@@ -150,3 +150,56 @@ def test_autograde_runs_no_student_code_as_the_instructor(course):
     reports = ["".join(o["text"]) for c in notebook["cells"] for o in c.get("outputs", [])
                if c.get("metadata", {}).get("nbgrader", {}).get("grade") and o["output_type"] == "stream"]
     assert reports and all("graded in a sandbox" in report for report in reports)
+
+
+# ------------------------------------------------------------------ the second assignment
+
+SECOND = "velocities_and_screws"
+
+
+@pytest.fixture(scope="module")
+def second_course(tmp_path_factory):
+    """The second assignment of the same course through nbgrader: release, three submissions, autograde, export."""
+    course = tmp_path_factory.mktemp("course-2")
+    shutil.copy(ROOT / "nbgrader_config.py", course)
+    shutil.copytree(ROOT / "solutions", course / "solutions")
+    env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"],
+               AUTOGRADER_SEED="7", HOME=str(tmp_path_factory.mktemp("instructor-home-2")))
+    env.pop("MPLBACKEND", None)
+
+    def nbgrader(*args):
+        return subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course, env=env,
+                              capture_output=True, text=True, check=True)
+
+    nbgrader("generate_assignment", SECOND, "--force")
+    students = {"erin": {}, "frank": None, "grace": {"log6": LOG6_THRESHOLD}}
+    for student, edits in students.items():
+        write_student(course / "submitted" / student / SECOND, edits, SECOND)
+    (course / "students.csv").write_text("id\n" + "\n".join(students) + "\n")
+    nbgrader("db", "student", "import", "students.csv")
+    nbgrader("autograde", SECOND)
+    nbgrader("export", "--to", "grades.csv")
+    with open(course / "grades.csv") as stream:
+        scores = {row["student_id"]: float(row["raw_score"]) for row in csv.DictReader(stream)
+                  if row["assignment"] == SECOND}
+    return course, scores
+
+
+def test_the_second_assignment_autogrades_the_reference_100_and_a_stub_0(second_course):
+    _, scores = second_course
+    assert scores["erin"] == load().assignment_total(SECOND) == 100
+    assert scores["frank"] == 0
+
+
+def test_the_second_assignment_gets_the_rubrics_partial_credit_for_a_hidden_mistake(second_course):
+    """A threshold in log6 (Modern Robotics' NearZero) passes every public group and loses "tiny theta"."""
+    _, scores = second_course
+    assert scores["grace"] == 100 - load().weight("log6", "tiny theta").points
+
+
+def test_the_second_assignments_grade_cells_hold_the_sandboxs_report(second_course):
+    path, _ = second_course
+    notebook = json.loads((path / "autograded" / "erin" / SECOND / "06_screw_motions.ipynb").read_text())
+    reports = ["".join(o["text"]) for c in notebook["cells"] for o in c.get("outputs", [])
+               if c.get("metadata", {}).get("nbgrader", {}).get("grade") and o["output_type"] == "stream"]
+    assert len(reports) == 5 and all("graded in a sandbox" in report for report in reports)

@@ -611,10 +611,14 @@ def judge_value(case: Case, value, tol: float) -> Verdict:
     if not hint and expected.shape == (4, 4) and abs(float(np.linalg.det(result[:3, :3])) + 1) < 1e-6:
         hint = (f"the rotation block of {name} has determinant -1: a reflection, not a rotation. Its columns must be "
                 "a right-handed frame, z = x cross y")
+    if not hint and expected.shape == (4, 4) and distance(result[:3, :3], expected[:3, :3]) <= tol:
+        hint = (f"the rotation block of {name} is right, its position (the last column) is not"
+                + case.truth.get("position", ""))
     return Verdict(False, verdict.reason, hint)
 
 
-def value_group(variable: str, expected, label: str, hint: str, mistakes=(), built_from=None) -> Group:
+def value_group(variable: str, expected, label: str, hint: str, mistakes=(), built_from=None,
+                position: str = "") -> Group:
     """One named value; ``mistakes`` = (a wrong value, its diagnosis) pairs.
 
     ``built_from = (other, rule, right_other, what)``: the value is made from the notebook's variable
@@ -622,7 +626,7 @@ def value_group(variable: str, expected, label: str, hint: str, mistakes=(), bui
     ``rule`` of the student's own (wrong) ``other``, the diagnosis says that the step is right and
     the mistake is in ``other``.
     """
-    truth = {"mistakes": tuple((np.asarray(wrong, dtype=float), why) for wrong, why in mistakes)}
+    truth = {"mistakes": tuple((np.asarray(wrong, dtype=float), why) for wrong, why in mistakes), "position": position}
 
     def make(rng):
         cases = [Case(label, (variable,), np.asarray(expected, dtype=float), truth)]
@@ -699,7 +703,9 @@ def _screw_bc() -> Spec:
             value_group("T_half", halfway, "T_half = T_sb e^([S_b] theta / 2), halfway along the screw",
                         "halfway along the screw: T_half = T_sb e^([S_b] theta / 2) = e^([S_s] theta / 2) T_sb",
                         built_from=("S_theta_b", lambda mine: T_sb @ rb.exp6(rb.vec_to_se3(mine / 2)), S_b,
-                                    "T_sb e^([S_b] theta / 2)"), mistakes=[
+                                    "T_sb e^([S_b] theta / 2)"),
+                        position=(": the translation of e^([S_b] theta / 2) is G(theta / 2) v theta / 2, so look at "
+                                  "the exp6 you used (does it pass its check?)"), mistakes=[
                             (separate, "this is the separate interpolation of p and R (p halfway on the straight line, "
                                        "R halfway by log3): the screw's halfway pose has the same R but its p is on "
                                        "the screw's helix, T_half = T_sb e^([S_b] theta / 2)"),
