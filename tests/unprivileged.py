@@ -104,12 +104,13 @@ def environment(home: str | os.PathLike) -> dict[str, str]:
             "PYTHONDONTWRITEBYTECODE": "1", "JUPYTER_PLATFORM_DIRS": "1"}
 
 
-def run(args: list[str], cwd: Path, home: Path, check: bool = True) -> subprocess.CompletedProcess:
-    """Run ``args`` as the instructor in ``cwd``."""
+def run(args: list[str], cwd: Path, home: Path, check: bool = True,
+        env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+    """Run ``args`` as the instructor in ``cwd`` (``env``: more variables of its environment)."""
     reason = unavailable()
     assert reason is None, reason
-    done = subprocess.run([*_PREFIX, *args], cwd=cwd, env=environment(home), capture_output=True, text=True,
-                          timeout=900)
+    done = subprocess.run([*_PREFIX, *args], cwd=cwd, env={**environment(home), **(env or {})},
+                          capture_output=True, text=True, timeout=900)
     if check:
         assert done.returncode == 0, f"{args} failed:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
     return done
