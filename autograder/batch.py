@@ -35,7 +35,8 @@ from .isolated import grade_submission, sandbox_settings, shipped_cells
 from .isolation import Isolation, Limits, probe, warning
 from .libraries import sandbox_blocks
 from .model import Case, Group, Spec, group_rng
-from .results import SubmissionResult, grades_csv, read_class, read_results, write_atomically, write_submission
+from .results import (Record, SubmissionResult, grades_csv, read_class, read_results, write_atomically,
+                      write_submission)
 from .rubric import Rubric
 from .sandbox import plain
 from .submissions import Submission
@@ -209,7 +210,7 @@ def run_class(
         if force or existing is None:
             run.graded.append(submission.student)
             todo.append(submission)
-        elif existing.get("extra_data", {}).get("fingerprint") != current:
+        elif Record.from_json(existing).fingerprint != current:
             run.regraded.append(submission.student)
             todo.append(submission)
         else:
@@ -251,7 +252,7 @@ def run_class(
     given = {s.student for s in submissions}
     everyone = read_class(out)
     run.stale = [student for student, data in everyone
-                 if student not in given and data.get("extra_data", {}).get("fingerprint") != current]
+                 if student not in given and Record.from_json(data).fingerprint != current]
     run.class_size = len(everyone)
     run.rows = [(student, data) for student, data in everyone if student in given]
     run.assignment = assignment
@@ -259,20 +260,12 @@ def run_class(
     return run
 
 
-def grade_class(
-    submissions: list[Submission],
-    out: Path,
-    rubric: Rubric,
-    seed: int | None = None,
-    jobs: int = 2,
-    limits: Limits | None = None,
-    force: bool = False,
-    progress: bool = True,
-    isolation: Isolation | None = None,
-    assignment: str | None = None,
-) -> tuple[int, list[tuple[str, dict]]]:
-    """Grade ``submissions`` into ``out``; the seed and ``(student, results.json)`` of every one of them."""
-    run = run_class(submissions, out, rubric, seed, jobs, limits, force, progress, isolation, assignment=assignment)
+def grade_class(submissions: list[Submission], out: Path, rubric: Rubric, **options) -> tuple[int, list[tuple[str, dict]]]:
+    """Grade ``submissions`` into ``out``; the seed and ``(student, results.json)`` of every one of them.
+
+    ``options`` are :func:`run_class`'s.
+    """
+    run = run_class(submissions, out, rubric, **options)
     return run.seed, run.rows
 
 
@@ -325,7 +318,7 @@ def main(args) -> int:
     if due is None and args.gradebook:
         from .gradebook import due_date
 
-        due = due_date(Path(args.gradebook))
+        due = due_date(Path(args.gradebook), args.assignment or infer_assignment(submissions))
     started = time.perf_counter()
     run = run_class(submissions, out, rubric, args.seed, args.jobs, limits, args.force, progress=not args.quiet,
                     due=due, assignment=args.assignment)
@@ -346,7 +339,7 @@ def main(args) -> int:
 
         folders = {s.student: (s.notebooks[0].parent if s.notebooks else None) for s in submissions}
         try:
-            count = record(Path(args.gradebook), rows, folders)
+            count = record(Path(args.gradebook), rows, folders, assignment=run.assignment)
         except GradebookError as error:
             raise GradebookError(f"the results are written, but not into the gradebook: {error}") from None
         print(f"Gradebook: {count} students' scores written to {args.gradebook} "
