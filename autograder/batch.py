@@ -93,6 +93,16 @@ def infer_assignment(submissions: list[Submission]) -> str:
     return found.pop() if found else ASSIGNMENT
 
 
+def other_assignment(submission: Submission, assignment: str) -> str | None:
+    """What to tell a student whose notebooks all belong to another assignment than ``assignment``, or None."""
+    theirs = {assignment_of(path.stem) for path in submission.notebooks}
+    if not submission.notebooks or assignment in theirs or None in theirs:
+        return None
+    return (f"this is {assignment}, whose notebooks are {', '.join(n + '.ipynb' for n in ASSIGNMENTS[assignment])}; "
+            f"the submission holds {', '.join(sorted(p.name for p in submission.notebooks))}, the notebooks of "
+            f"{', '.join(sorted(theirs))}: was it submitted to the wrong assignment?")
+
+
 def grade_one(submission: Submission, rubric: Rubric, book: CaseBook, isolation: Isolation, limits: Limits,
               shipped: frozenset[str] = frozenset(), due: datetime | None = None,
               specs: Mapping[str, Spec] | None = None) -> SubmissionResult:
@@ -100,8 +110,9 @@ def grade_one(submission: Submission, rubric: Rubric, book: CaseBook, isolation:
     specs = specs if specs is not None else specs_of(ASSIGNMENT)
     settings = sandbox_settings(limits, isolation, *sandbox_blocks(rubric.allowed_libraries))
     notebooks = [ipynb.read(path) for path in submission.notebooks]
+    wrong = other_assignment(submission, next(iter(specs.values())).assignment)
     result = grade_submission(submission.student, notebooks, specs, rubric, book.seed, book, book.tagged,
-                              isolation, limits, settings, shipped, submission.problems)
+                              isolation, limits, settings, shipped, [*submission.problems, *filter(None, [wrong])])
     result.fingerprint = fingerprint(rubric.path)
     submitted = parse_time(submission.timestamp) if submission.timestamp else None
     if submitted is not None:

@@ -108,6 +108,8 @@ def parser() -> argparse.ArgumentParser:
     where.add_argument("--check", metavar="ZIP", help="say whether a bundle grades with this course's rubric and "
                        "cases (exit status 1 when it is stale)")
     where.add_argument("--run", dest="run_root", metavar="ROOT", help=argparse.SUPPRESS)  # inside Gradescope
+    gradescope.add_argument("--assignment", help="the assignment the bundle grades (default: whichever the "
+                            "submitted notebooks belong to)")
     gradescope.set_defaults(run=lambda args: __import__("autograder.gradescope", fromlist=["main"]).main(args))
     samples = verbs.add_parser("samples", help="write the sample submissions into DIR")
     samples.add_argument("out", metavar="DIR")

@@ -15,7 +15,11 @@ of ``/autograder``), so the tests run the bundle in a temporary folder laid
 out the same way; ``AUTOGRADER_PYTHON`` (instead of the venv that
 ``setup.sh`` makes) lets them skip the set-up.
 
-The bundle holds ``bundle.json`` with the grading's fingerprint
+A bundle grades one assignment of the course, ``--assignment NAME`` (upload
+one bundle per Gradescope assignment), or, without it, whichever assignment
+the submitted notebooks belong to.
+
+The bundle holds ``bundle.json`` with the assignment and the grading's fingerprint
 (:mod:`autograder.fingerprint`: the rubric and the cases' source), and every
 result it writes carries it, so a bundle built before a rubric change can be
 told: ``python -m autograder gradescope --check autograder.zip``.
@@ -29,7 +33,7 @@ import zipfile
 from datetime import datetime, timezone
 from pathlib import Path
 
-from .course import ROOT
+from .course import ASSIGNMENTS, ROOT
 from .errors import UsageError
 from .fingerprint import SHORT, fingerprint
 from .results import write_atomically
@@ -85,10 +89,14 @@ def _files() -> list[Path]:
     return files
 
 
-def build(out: Path) -> Path:
-    """Write the bundle to ``out`` (a .zip): ``setup.sh``, ``run_autograder``, ``bundle.json`` and the kit."""
+def build(out: Path, assignment: str | None = None) -> Path:
+    """Write the bundle to ``out`` (a .zip): ``setup.sh``, ``run_autograder``, ``bundle.json`` and the kit.
+
+    ``assignment``: the one it grades (None: whichever the submission's notebooks belong to).
+    """
     out.parent.mkdir(parents=True, exist_ok=True)
-    about = {"fingerprint": fingerprint(), "built": datetime.now(timezone.utc).isoformat(timespec="seconds")}
+    about = {"fingerprint": fingerprint(), "assignment": assignment,
+             "built": datetime.now(timezone.utc).isoformat(timespec="seconds")}
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as bundle:
         for name, text in (("setup.sh", SETUP), ("run_autograder", RUN)):
             info = zipfile.ZipInfo(name)
@@ -105,7 +113,7 @@ def bundled_fingerprint(bundle: Path) -> str:
     try:
         with zipfile.ZipFile(bundle) as archive:
             return json.loads(archive.read(BUNDLE))["fingerprint"]
-    except (OSError, KeyError, ValueError, zipfile.BadZipFile) as error:
+    except (OSError, KeyError, TypeError, ValueError, zipfile.BadZipFile) as error:
         raise UsageError(f"{bundle}: not an autograder bundle with a fingerprint ({error}); "
                          "rebuild it") from None
 
@@ -136,8 +144,13 @@ def run(root: Path) -> int:
     except OSError:
         grading = "unknown"
     try:
+        assignment = json.loads((root / "source" / BUNDLE).read_text()).get("assignment")
+    except (OSError, ValueError, AttributeError):
+        assignment = None
+    try:
         submission = Submission("submission", *student_files(root / "submission"))
-        _, rows = grade_class([submission], work, load(), jobs=1, force=True, progress=False)
+        _, rows = grade_class([submission], work, load(), jobs=1, force=True, progress=False,
+                              assignment=assignment)
         data = rows[0][1]
     except Exception as error:  # noqa: BLE001 -- Gradescope must get a results.json whatever happens
         data = {"score": 0, "output": f"The grader could not grade this submission ({type(error).__name__}: "
@@ -154,8 +167,12 @@ def main(args) -> int:
         return run(Path(args.run_root))
     if args.check:
         return check(Path(args.check))
-    out = build(Path(args.out))
+    if args.assignment is not None and args.assignment not in ASSIGNMENTS:
+        raise UsageError(f"--assignment {args.assignment}: the course's assignments are {', '.join(ASSIGNMENTS)}")
+    out = build(Path(args.out), args.assignment)
+    grades = (f"it grades {args.assignment}" if args.assignment else
+              f"it grades whichever of {', '.join(ASSIGNMENTS)} the submitted notebooks belong to")
     print(f"Gradescope autograder bundle written to {out} ({out.stat().st_size // 1024} KB, fingerprint "
-          f"{bundled_fingerprint(out)[:SHORT]}): upload it as the assignment's autograder "
+          f"{bundled_fingerprint(out)[:SHORT]}; {grades}): upload it as the assignment's autograder "
           "(Ubuntu base image). Rebuild and upload it again after any change of the rubric or the cases.")
     return 0

@@ -24,6 +24,7 @@ from packaging.utils import canonicalize_name
 
 from autograder.fingerprint import fingerprint
 from autograder.gradescope import REQUIREMENTS
+from autograder.samples import write_student
 from tests import factory
 from tests.jupyter import copy_course, python_env
 
@@ -195,3 +196,45 @@ def test_a_bundle_built_before_a_rubric_change_is_stale(tmp_path):
     stale = gradescope("--check", "autograder.zip")
     assert stale.returncode == 1
     assert "autograder.zip is stale" in stale.stdout and "upload it to Gradescope again" in stale.stdout
+
+
+SECOND = "velocities_and_screws"
+
+
+@pytest.fixture(scope="module")
+def second_bundle(tmp_path_factory):
+    """A bundle for the second assignment alone, as one uploads it to that Gradescope assignment."""
+    out = tmp_path_factory.mktemp("bundle-2") / "autograder.zip"
+    done = subprocess.run([sys.executable, "-m", "autograder", "gradescope", "--out", str(out),
+                           "--assignment", SECOND], capture_output=True, text=True, cwd=factory.ROOT)
+    assert done.returncode == 0, done.stderr
+    assert f"it grades {SECOND}" in done.stdout
+    return out
+
+
+def test_the_second_assignments_bundle_grades_its_notebooks(second_bundle, tmp_path):
+    good = write_student(tmp_path / "good", {}, SECOND)
+    data = _run(_gradescope_root(tmp_path, second_bundle, good))
+    assert data["score"] == data["max_score"] == 100
+    assert {t["name"].split(":")[0] for t in data["tests"]} >= {"exp6", "log6", "adjoint"}
+
+
+def test_a_bundle_without_an_assignment_grades_either_by_its_notebooks(bundle, tmp_path):
+    good = write_student(tmp_path / "good", {}, SECOND)
+    data = _run(_gradescope_root(tmp_path, bundle, good))
+    assert data["score"] == data["max_score"] == 100
+    assert any(t["name"].startswith("log6: ") for t in data["tests"])
+
+
+def test_the_other_assignments_notebooks_get_zero_saying_so(second_bundle, tmp_path):
+    wrong = factory.complete(tmp_path / "wrong")  # the first assignment's, uploaded to the second's
+    data = _run(_gradescope_root(tmp_path, second_bundle, wrong))
+    assert data["score"] == 0
+    assert "05_velocities_and_twists.ipynb" in data["output"] and "the wrong assignment?" in data["output"]
+
+
+def test_a_bundle_for_an_assignment_the_course_has_not_is_a_usage_error(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "autograder", "gradescope", "--out", str(tmp_path / "a.zip"),
+                           "--assignment", "nope"], capture_output=True, text=True, cwd=factory.ROOT)
+    assert done.returncode == 2 and "the course's assignments are matrix_logarithm" in done.stderr
+    assert not (tmp_path / "a.zip").exists()

@@ -602,3 +602,14 @@ def test_bad_item_in_a_batch_is_named_by_its_index():
         rb.se3_to_vec(S)
     with pytest.raises(TypeError, match="real numbers"):
         rb.vec_to_se3(["a"] * 6)
+
+
+def test_conjugating_omega_by_R_rotates_omega(rng):
+    """R [omega] R^T = [R omega] (Lynch & Park 3.2.2), with scipy's rotations and numpy's cross product as oracles."""
+    from scipy.spatial.transform import Rotation
+
+    for R, omega, x in zip(Rotation.random(20, random_state=7).as_matrix(), rng.normal(size=(20, 3)),
+                           rng.normal(size=(20, 3))):
+        conjugated = R @ rb.skew(omega) @ R.T
+        np.testing.assert_allclose(conjugated @ x, np.cross(R @ omega, x), atol=1e-14)
+        np.testing.assert_allclose(conjugated, -conjugated.T, atol=1e-15)
