@@ -780,6 +780,14 @@ def exp6_not_divided(S):
     return _exp6_with(S, lambda K, t, v: (np.eye(3) * t + (1 - math.cos(t)) * K + (t - math.sin(t)) * K @ K) @ (v * t))
 
 
+def exp6_threshold(S):
+    """A pure translation below theta = 1e-6 (Modern Robotics' NearZero): drops small rotations."""
+    S = np.asarray(S, dtype=float)
+    if np.linalg.norm(slides.unskew(S[:3, :3])) < 1e-6:
+        return slides.rp_to_trans(np.eye(3), S[:3, 3])
+    return _exp6_with(S, lambda K, t, v: (np.eye(3) * t + (1 - math.cos(t)) * K + (t - math.sin(t)) * K @ K) @ v)
+
+
 def exp6_divides_by_zero(S):
     """theta = ||omega|| always: 0/0 for a pure translation."""
     S = np.asarray(S, dtype=float)
@@ -827,6 +835,12 @@ def log6_threshold(T):
 def log6_modern_robotics(T):
     """Modern Robotics' MatrixLog6 on its MatrixLog3 (exact trace tests, acos)."""
     return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), log3=log3_modern_robotics,
+                      identity=lambda t: t == 0.0)
+
+
+def log6_on_a_snapping_log3(T):
+    """log6 on a log3 that snaps theta to pi when np.isclose(tr R, -1)."""
+    return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), log3=log3_isclose_snaps,
                       identity=lambda t: t == 0.0)
 
 

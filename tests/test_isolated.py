@@ -16,6 +16,7 @@ import pytest
 
 from autograder import rubric as rubric_module
 from autograder.batch import grade_class
+from autograder.course import ASSIGNMENT
 from autograder.cases import SPECS
 from autograder.results import function_scores
 from autograder.isolation import Limits
@@ -24,7 +25,8 @@ from autograder.submissions import discover
 from tests import factory
 
 RUBRIC = rubric_module.load()
-FULL = {name: RUBRIC.function_points(name) for name in RUBRIC.weights}
+#: Full marks of each function of the first assignment (the one these classes submit).
+FULL = {name: RUBRIC.function_points(name) for name in RUBRIC.weights if RUBRIC.assignments[name] == ASSIGNMENT}
 SEED = 424242
 
 LOOP = "def log3(R):\n    while True:\n        pass\n"

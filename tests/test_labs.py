@@ -15,10 +15,9 @@ import re
 
 import pytest
 
-from autograder.course import ASSIGNMENT
+from autograder.course import ASSIGNMENT, ASSIGNMENTS
 from tests.jupyter import VENV, Lab, copy_course, python_env
 
-STEMS = ["01_exponential_coordinates", "02_matrix_logarithm", "03_homogeneous_transforms", "04_using_transforms"]
 
 
 @pytest.fixture(scope="module")
@@ -34,9 +33,10 @@ def test_make_lab_serves_the_workspace_and_nothing_of_the_course(course, tmp_pat
     lab = Lab("lab", course, tmp_path, {"VENV": VENV}, python_env(course))
     try:
         status, root = lab.request("GET", "/api/contents")
-        assert status == 200 and _names(root) == {ASSIGNMENT}
-        status, folder = lab.request("GET", f"/api/contents/{ASSIGNMENT}")
-        assert _names(folder) == {f"{stem}.ipynb" for stem in STEMS}
+        assert status == 200 and _names(root) == set(ASSIGNMENTS)  # every assignment's release, copied in
+        for assignment, stems in ASSIGNMENTS.items():
+            status, folder = lab.request("GET", f"/api/contents/{assignment}")
+            assert _names(folder) == {f"{stem}.ipynb" for stem in stems}
         for outside in ("solutions", "notebooks", "gradebook.db"):
             assert lab.request("GET", f"/api/contents/{outside}")[0] == 404
     finally:
@@ -55,7 +55,7 @@ def test_make_instructor_lab_serves_the_course_so_formgraders_links_work(course,
         link = posixpath.normpath(posixpath.join(prefix, source))  # what formgrader's link opens
         assert link == f"solutions/{ASSIGNMENT}"
         status, folder = lab.request("GET", f"/api/contents/{link}")
-        assert status == 200 and _names(folder) >= {f"{stem}.ipynb" for stem in STEMS}
+        assert status == 200 and _names(folder) >= {f"{stem}.ipynb" for stem in ASSIGNMENTS[ASSIGNMENT]}
         status, notebook = lab.request("GET", f"/api/contents/{link}/02_matrix_logarithm.ipynb")
         assert status == 200 and notebook["writable"]  # the maintainers edit solutions/ here
     finally:

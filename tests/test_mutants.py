@@ -167,6 +167,8 @@ ORDER = "Lynch & Park's twist is V = (omega, v), the angular part first"
 READ_AS_V_OMEGA = "you read V as (v, omega)"
 G_SIGN = "G(theta) has a wrong sign"
 P_ONLY = "your v theta is p, the answer for R = I (a pure translation)"
+LOG6_SNAPPED_PI = "your rotation block has theta = pi, but this R is a rotation by"
+DROPPED_ROTATION = "took its small rotation for none"
 SNAPPED_TRANSLATION = "your result is a pure translation (omega = 0), but this R is a rotation by a small angle"
 LOG6_NAN = "1/theta - cot(theta/2)/2 is inf - inf"
 LOG3_DIGITS = "that log3 loses digits near pi"
@@ -473,15 +475,17 @@ MUTANTS = {
         "h = infinity (a pure translation)": "inf * 0 = nan"}),
     "exp6 with a wrong sign in G": ("exp6", m.exp6_G_minus_sign, {
         "slide examples": G_SIGN, "random": G_SIGN, "h = 0 (a pure rotation)": G_SIGN, "theta = pi": G_SIGN,
-        "theta > pi": G_SIGN, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+        "theta > pi": G_SIGN, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS, "tiny theta": G_SIGN}),
     "exp6 without G": ("exp6", m.exp6_translation_without_G, {
         "slide examples": "your translation is v theta", "random": "your translation is v theta",
         "h = 0 (a pure rotation)": "your translation is v theta", "theta = pi": "your translation is v theta",
-        "theta > pi": "your translation is v theta", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+        "theta > pi": "your translation is v theta", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS,
+        "tiny theta": "your translation is v theta"}),
     "exp6 with G applied to v theta": ("exp6", m.exp6_not_divided, {
         "slide examples": "G(theta) (v theta)", "random": "G(theta) (v theta)", "h = 0 (a pure rotation)": "(v theta)",
         "theta = pi": "G(theta) (v theta)", "theta > pi": "G(theta) (v theta)", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+        "lists and tuples": NOT_LISTS, "tiny theta": "G(theta) (v theta)"}),
+    "exp6 with a threshold (NearZero)": ("exp6", m.exp6_threshold, {"tiny theta": DROPPED_ROTATION}),
     "exp6 divides by theta = 0": ("exp6", m.exp6_divides_by_zero, {
         "omega = 0 (a pure translation)": "theta = ||omega|| = 0 and dividing by it is 0/0",
         "[S] theta = 0": "e^0 = I", "integer input": "this is not about integer inputs",
@@ -492,6 +496,8 @@ MUTANTS = {
     "log6 as Modern Robotics' MatrixLog6": ("log6", m.log6_modern_robotics, {
         "theta = pi about other axes": LOG3_PI_SKIPPED, "tiny theta": SNAPPED_TRANSLATION,
         "theta just below pi": LOG3_DIGITS}),
+    "log6 on a log3 snapping with np.isclose": ("log6", m.log6_on_a_snapping_log3, {
+        "theta near pi": LOG6_SNAPPED_PI, "theta just below pi": LOG6_SNAPPED_PI}),
     "log6 with v theta = p": ("log6", m.log6_translation_p, {
         "slide examples": P_ONLY, "random": P_ONLY, "theta = pi about x, y, z": P_ONLY,
         "theta = pi about other axes": P_ONLY, "theta near pi": P_ONLY, "integer input": NOT_INTEGERS,
@@ -572,7 +578,7 @@ DIAGNOSES = [
     "the sign of the [omega_hat] / 2 term", "this is S_s theta, the screw in the fixed frame",
     "this is S_b theta, the screw in the body frame", "this takes {c} to {b}", RIGHT_STEP,
     "this is the separate interpolation of p and R", "your rotation block is R_OG^T", "the frame is left-handed",
-    "this is X_OG X_WO, the factors in the wrong order",
+    "this is X_OG X_WO, the factors in the wrong order", DROPPED_ROTATION, LOG6_SNAPPED_PI,
 ]
 
 

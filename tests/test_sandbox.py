@@ -25,13 +25,15 @@ import pytest
 
 from autograder import rubric as rubric_module
 from autograder.batch import grade_class
+from autograder.course import ASSIGNMENT
 from autograder.isolation import Limits, probe
 from autograder.results import function_scores
 from autograder.submissions import discover
 from tests import factory
 
 RUBRIC = rubric_module.load()
-FULL = {name: RUBRIC.function_points(name) for name in RUBRIC.weights}
+#: Full marks of each function of the first assignment (the one these classes submit).
+FULL = {name: RUBRIC.function_points(name) for name in RUBRIC.weights if RUBRIC.assignments[name] == ASSIGNMENT}
 LIMITS = Limits(call_seconds=0.5, cell_seconds=3.0, notebook_seconds=15.0, submission_seconds=90.0)
 NAMESPACES = bool(probe(LIMITS).bubblewrap)
 needs_namespaces = pytest.mark.skipif(not NAMESPACES, reason="bubblewrap cannot make namespaces on this machine")

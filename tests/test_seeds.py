@@ -20,7 +20,8 @@ import pytest
 
 from autograder import check
 from autograder.batch import grade_class
-from autograder.cases import SPECS
+from autograder.cases import SPECS, specs_of
+from autograder.course import ASSIGNMENTS
 from autograder.engine import grade_spec
 from autograder.inprocess import InProcessRunner
 from autograder.model import group_rng
@@ -123,48 +124,57 @@ def test_check_shows_each_textbook_variant_the_same_table_and_number_on_every_se
 # ------------------------------------------------------------------ the isolated grader
 
 
-def _classes() -> list[dict[str, tuple[str, object]]]:
-    """The corpus packed into few submissions: submission k holds the k-th mistake of every function."""
+def _classes() -> dict[str, dict[str, dict[str, tuple[str, object]]]]:
+    """The corpus packed into few submissions per assignment: assignment -> student -> function -> mistake.
+
+    The k-th student of an assignment holds the k-th mistake of each of its functions.
+    """
     by_function = defaultdict(list)
     for name, (function, implementation, _) in MUTANTS.items():
         by_function[function].append((name, implementation))
-    size = max(len(v) for v in by_function.values())
-    return [{f: v[k] for f, v in by_function.items() if k < len(v)} for k in range(size)]
+    packed = {}
+    for assignment in ASSIGNMENTS:
+        mine = {f: v for f, v in by_function.items() if SPECS[f].assignment == assignment}
+        size = max(len(v) for v in mine.values())
+        packed[assignment] = {f"{assignment}-{k:02d}": {f: v[k] for f, v in mine.items() if k < len(v)}
+                              for k in range(size)}
+    return packed
 
 
-def _write_class(folder, packed) -> None:
+def _write_class(folder, students) -> None:
     """One notebook per student: numpy, then a cell per mistake (a function it lacks simply scores 0).
 
     Only the mistakes are graded, so twenty seeds of the whole corpus take a couple of minutes.
     """
     skeleton = factory.load("02_matrix_logarithm")
-    for k, mistakes in enumerate(packed):
+    for student, mistakes in students.items():
         notebook = dict(skeleton, cells=[])
         factory.append_code(notebook, "import numpy as np\n")
         for function, (_, implementation) in sorted(mistakes.items()):
             factory.append_code(notebook, cell_source(function, implementation))
-        factory.write(folder / f"student-{k:02d}", "mistakes", notebook)
+        factory.write(folder / student, "mistakes", notebook)
 
 
 @pytest.fixture(scope="module")
 def isolated(tmp_path_factory):
     """Every packed submission graded by the isolated grader under each of the 20 seeds: seed -> student -> scores."""
     packed = _classes()
-    folder = tmp_path_factory.mktemp("corpus")
-    _write_class(folder, packed)
-    submissions = discover([folder])
-    graded, results = {}, {}
-    for seed in SEEDS:
-        out = tmp_path_factory.mktemp(f"seed-{seed}")
-        _, rows = grade_class(submissions, out, RUBRIC, seed=seed, jobs=2, progress=False)
-        graded[seed] = {student: function_scores(data) for student, data in rows}
-        results[seed] = dict(rows)
+    graded, results = defaultdict(dict), defaultdict(dict)
+    for assignment, students in packed.items():
+        folder = tmp_path_factory.mktemp(f"corpus-{assignment}")
+        _write_class(folder, students)
+        submissions = discover([folder])
+        for seed in SEEDS:
+            out = tmp_path_factory.mktemp(f"seed-{seed}")
+            _, rows = grade_class(submissions, out, RUBRIC, seed=seed, jobs=2, progress=False, assignment=assignment)
+            graded[seed].update({student: function_scores(data) for student, data in rows})
+            results[seed].update(rows)
     return packed, graded, results
 
 
 def test_the_isolated_grader_gives_every_submission_the_same_scores_on_every_seed(isolated):
     packed, graded, _ = isolated
-    assert all(len(by_student) == len(packed) for by_student in graded.values())
+    assert all(len(by_student) == sum(map(len, packed.values())) for by_student in graded.values())
     first = graded[SEEDS[0]]
     for seed, by_student in graded.items():
         assert by_student == first, f"seed {seed} differs from seed {SEEDS[0]}"
@@ -173,11 +183,13 @@ def test_the_isolated_grader_gives_every_submission_the_same_scores_on_every_see
 def test_both_engines_give_each_mistake_the_same_score(isolated):
     packed, graded, _ = isolated
     scores = graded[SEEDS[0]]
-    for k, mistakes in enumerate(packed):
-        for function, (name, implementation) in mistakes.items():
-            assert scores[f"student-{k:02d}"][function] == _full_in_process(function, implementation, SEEDS[0]), name
-        absent = set(SPECS) - set(mistakes)
-        assert all(scores[f"student-{k:02d}"].get(f, 0.0) == 0.0 for f in absent)
+    for assignment, students in packed.items():
+        for student, mistakes in students.items():
+            for function, (name, implementation) in mistakes.items():
+                assert scores[student][function] == _full_in_process(function, implementation, SEEDS[0]), name
+            absent = set(specs_of(assignment)) - set(mistakes)
+            assert set(scores[student]) <= set(specs_of(assignment))  # graded as its assignment
+            assert all(scores[student].get(f, 0.0) == 0.0 for f in absent)
 
 
 def test_the_isolated_grader_gives_each_mutant_its_groups_and_diagnoses(isolated):
@@ -189,8 +201,8 @@ def test_the_isolated_grader_gives_each_mutant_its_groups_and_diagnoses(isolated
     """
     packed, _, results = isolated
     for seed in (SEEDS[0], SEEDS[-1]):
-        for k, mistakes in enumerate(packed):
-            tests = {t["name"]: t for t in results[seed][f"student-{k:02d}"]["tests"]}
+        for student, mistakes in (item for students in packed.values() for item in students.items()):
+            tests = {t["name"]: t for t in results[seed][student]["tests"]}
             for function, (name, _) in mistakes.items():
                 expected = MUTANTS[name][2]
                 failed = {t.split(": ", 1)[1]: tests[t] for t in tests

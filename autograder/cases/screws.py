@@ -61,6 +61,8 @@ TINY_THETAS = (1e-3, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12)
 BELOW_PI_GAPS = (1e-4, 1e-6, 1e-8, 1e-10, 1e-12)
 #: pi - theta of the public "theta near pi" group (absolute tolerance): where a tolerance in log3 snaps.
 NEAR_PI_GAPS = (1e-2, 5e-3, 2e-3, 1e-3)
+#: theta of exp6's hidden "tiny theta" group: below these, a threshold's error (about theta) is under 1e-10.
+EXP_TINY_THETAS = (1e-3, 1e-5, 1e-7, 1e-9)
 #: The translation of the fixed log6 cases: not along any of the fixed axes, of length 3.
 FIXED_P = np.array([1.0, -2.0, 2.0])
 
@@ -197,7 +199,16 @@ def exp6_mistakes(S) -> list[tuple[np.ndarray, str]]:
     K, v = W / theta, u / theta
     R = rb.exp3(W)
     G = _G(K, theta)
+    no_rotation = ("your result is [[I, v theta], [0, 1]], the answer for omega = 0 (a pure translation), but this "
+                   "[S] theta has omega theta != 0")
+    if theta < 1e-2:
+        no_rotation += (": a test such as theta < eps (or np.allclose) took its small rotation for none. Only "
+                        "omega theta = 0 exactly is a pure translation; the formula is accurate for every theta > 0 "
+                        "(notebook 6, Exercise 2 and section 7)")
+    else:
+        no_rotation += ": e^([S] theta) = [[e^([omega_hat] theta), G(theta) v], [0, 1]] turns it by theta = ||omega theta||"
     return [
+        (rb.rp_to_trans(np.eye(3), u), no_rotation),
         (rb.rp_to_trans(R, _G(K, theta, (-1, 1)) @ v), f"{G_SIGN}: the term (1 - cos theta) [omega_hat] comes "
          "with a minus in yours; G(theta) = I theta + (1 - cos theta) [omega_hat] + (theta - sin theta) [omega_hat]^2"),
         (rb.rp_to_trans(R, _G(K, theta, (1, -1)) @ v), f"{G_SIGN}: the term (theta - sin theta) [omega_hat]^2 comes "
@@ -273,6 +284,16 @@ def _exp_random(rng, n=RANDOM) -> list[Case]:
     return cases
 
 
+def _exp_tiny() -> list[Case]:
+    s_hat = np.array([2.0, 3.0, 6.0]) / 7
+    return [_screw_theta(f"a screw turning by theta = {theta:g}", FIXED_P, s_hat, 0.5, theta) for theta in EXP_TINY_THETAS]
+
+
+EXP_TINY_HINT = ("this hidden group asks for 10 digits: e^([S] theta) to 1e-10, for theta from 1e-3 down to 1e-9 -- "
+                 "no threshold may take these [S] theta for pure translations (only omega theta = 0 exactly is one: "
+                 "notebook 6, Exercise 2 and section 7)")
+
+
 EXP_HINT = (SECTION_EXP + ": e^([S] theta) = [[e^([omega_hat] theta), G(theta) v], [0, 1]] with G(theta) = "
             "I theta + (1 - cos theta) [omega_hat] + (theta - sin theta) [omega_hat]^2; for omega = 0, "
             "[[I, v theta], [0, 1]]")
@@ -317,6 +338,7 @@ EXP6 = Spec(
         integer_input(_exp_integers, judge_exp6, "[S] theta"),
         lists_and_tuples(lambda: _exp_slide()[1:2] + _exp_integers()[:1], judge_exp6),
         input_not_modified(lambda rng: _exp_random(rng, 20), ("S",)),
+        Group("tiny theta", lambda rng: _exp_tiny(), judge_exp6, EXP_TINY_HINT, kind="robustness", hidden=True),
     ),
 )
 
@@ -442,8 +464,13 @@ def _rotation_hint(case: Case, W: np.ndarray, tol: float, reveal: bool) -> str:
                 "log6 needs no branch for it (notebook 6, section 7)")
     if theta > 0 and distance(rb.exp3(W), R.T) <= max(tol, 1e-9) and distance(R, R.T) > 2 * tol:
         return f"your rotation block is log3(R^T) = -log3(R): look at {YOUR_LOG3} (notebook 2, section 3)"
-    return (f"your rotation block [omega_hat] theta is not log3(R) (exp3 of it is not R): it is {YOUR_LOG3}'s "
-            "result, or should be; check that log3 on R first")
+    if abs(theta - math.pi) < 1e-9 and abs(theta_true - math.pi) > 1e-8:
+        return ("your rotation block has theta = pi, but this R is a rotation by "
+                + (f"pi - {math.pi - theta_true:.0e}" if reveal else "an angle just below pi") + f": {YOUR_LOG3} "
+                "snapped it to pi. A tolerance eps on cos(theta) (or np.isclose(tr R, -1)) snaps every theta within "
+                "sqrt(2 eps) of pi; keep the theta of atan2 (notebook 2, section 8)")
+    return (f"your rotation block [omega_hat] theta is not log3(R) (exp3 of it is not R). It should be what "
+            f"{YOUR_LOG3} returns for R: see whether that log3 passes its check")
 
 
 def judge_log6(case: Case, value, tol: float, reveal: bool = True) -> Verdict:
