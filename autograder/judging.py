@@ -8,6 +8,7 @@ replaced.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
@@ -78,6 +79,18 @@ def is_the_mistake(value, wrong, right, tol: float) -> bool:
         return distance(value, wrong) <= tol and distance(wrong, right) > 2 * tol
     except (TypeError, ValueError):
         return False
+
+
+def within_or_named(value, right, tol: float, mistakes: Callable[[], Iterable[tuple[object, str]]]) -> Verdict:
+    """PASS when ``value`` is within ``tol`` of ``right``; else the failure, with the hint that names its mistake.
+
+    ``mistakes()`` gives the ``(wrong value, hint)`` pairs of :func:`name_the_mistake`; it is called on
+    a failure only, so that the many cases a function passes never build them.
+    """
+    verdict = within(value, right, tol)
+    if verdict.ok:
+        return PASS
+    return Verdict(False, verdict.reason, name_the_mistake(value, right, mistakes(), tol))
 
 
 def real_number(value, what: str = "theta") -> tuple[float | None, Verdict]:

@@ -1,14 +1,16 @@
-"""Groups every function has: integer input, lists and tuples, input not modified.
+"""Groups every function has: slide examples and random, integer input, lists and tuples, input not modified.
 
-Each takes a few example inputs (as float arrays) -- and, for the first two,
-the function's own judge -- and makes the group from them, so that a mistake
-in one of these respects loses the points of that group only.
+:func:`slide_and_random` makes the first two from the function's own cases,
+judge and hint.  Each of the other three takes a few example inputs (as float
+arrays) -- and, for integer input and lists and tuples, the function's own
+judge -- and makes the group from them, so that a mistake in one of these
+respects loses the points of that group only.
 
-The first two groups carry each input's float twin as a *probe* (run, not
-scored, not shown): their diagnosis compares the two.  A function that is
-wrong on the float version too is told so -- "convert first" would send the
-student after a cause they do not have -- and only a failure the float twin
-does not share is blamed on integers or lists.
+The integer and the lists groups carry each input's float twin as a *probe*
+(run, not scored, not shown): their diagnosis compares the two.  A function
+that is wrong on the float version too is told so -- "convert first" would
+send the student after a cause they do not have -- and only a failure the
+float twin does not share is blamed on integers or lists.
 """
 
 from __future__ import annotations
@@ -18,7 +20,21 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from ..judging import distance, same_form
-from ..model import Case, Group, Judge, Judged, Verdict
+from ..model import Case, Diagnose, Group, Judge, Judged, Verdict
+
+
+def slide_and_random(examples: Callable[[], Sequence[Case]],
+                     random: Callable[[np.random.Generator], Sequence[Case]],
+                     judge: Judge, hint: str, diagnose: Diagnose | None = None) -> tuple[Group, Group]:
+    """The two groups a function's spec opens with: the slides' numbers, then random inputs.
+
+    Both are judged alike and share the hint (and the diagnosis, if any): the
+    random group asks what the slide examples ask, on inputs no one chose.
+    """
+    return (
+        Group("slide examples", lambda rng: examples(), judge, hint, kind="slide", diagnose=diagnose),
+        Group("random", random, judge, hint, kind="random", diagnose=diagnose),
+    )
 
 
 def as_lists(value):

@@ -14,9 +14,9 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import distance, is_the_mistake, name_the_mistake, within
+from ..judging import name_the_mistake, within, within_or_named
 from ..model import PASS, Case, Group, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples
+from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 from .transforms import transform
 
 RANDOM = 200
@@ -41,14 +41,9 @@ def _judge_displacement(fixed: bool):
         result, verdict = transform(value, tol)
         if result is None:
             return verdict
-        verdict = within(result, case.expected, tol)
-        if verdict.ok:
-            return PASS
         T_sb, T = (np.asarray(a, dtype=float) for a in case.args)
         swapped = T_sb @ T if fixed else T @ T_sb
-        if is_the_mistake(result, swapped, case.expected, tol):
-            return Verdict(False, verdict.reason, f"this is {other}: {rule}")
-        return verdict
+        return within_or_named(result, case.expected, tol, lambda: [(swapped, f"this is {other}: {rule}")])
 
     return judge
 
@@ -93,8 +88,7 @@ def _spec(name: str, fixed: bool) -> Spec:
         "Displacing a Vector or a Frame in " + ("Fixed Frame" if fixed else "Body Frame"),
         "04_using_transforms",
         (
-            Group("slide examples", slide, judge, hint, kind="slide"),
-            Group("random", random, judge, hint, kind="random"),
+            *slide_and_random(slide, random, judge, hint),
             Group("pure rotation and pure translation", rotation_only, judge, hint, kind="edge"),
             Group("T = I", identity, judge, "T = I displaces nothing: the result is T_sb", kind="edge"),
             integer_input(lambda: slide(), judge, "T_sb and T"),

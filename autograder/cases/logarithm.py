@@ -38,7 +38,7 @@ from rigidbody.examples import SLIDE
 
 from ..judging import distance, float_array, pair, real_number, within, within_relative
 from ..model import PASS, Case, Group, Judged, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples
+from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 from .rotations import E_X, E_Y, E_Z, FIXED_AXES, _fmt_axis
 
 RANDOM = 200
@@ -703,9 +703,7 @@ LOG_BELOW_PI_HINT = (
 
 def _log_groups(judge, judge_exact, what: str) -> tuple[Group, ...]:
     return (
-        Group("slide examples", lambda rng: _log_slide(), judge, LOG_GENERAL_HINT, kind="slide",
-              diagnose=_diagnose_log_group),
-        Group("random", _log_random, judge, LOG_GENERAL_HINT, kind="random", diagnose=_diagnose_log_group),
+        *slide_and_random(_log_slide, _log_random, judge, LOG_GENERAL_HINT, diagnose=_diagnose_log_group),
         Group("R = I", _log_identity, judge, LOG_IDENTITY_HINT, diagnose=_diagnose_log_group),
         Group("theta = pi about x", _log_pi("x"), judge, LOG_PI_X_HINT, diagnose=_diagnose_pi(what)),
         Group("theta = pi about y", _log_pi("y"), judge, LOG_PI_Y_HINT, diagnose=_diagnose_pi(what)),
@@ -775,8 +773,8 @@ ROTATION_ANGLE = Spec(
     "Matrix Logarithm of Rotations (and beyond the slides: numerical robustness)",
     "02_matrix_logarithm",
     (
-        Group("slide examples", lambda rng: _angle_cases(_log_slide()), judge_angle, ANGLE_HINT, kind="slide"),
-        Group("random", lambda rng: _angle_cases(_log_random(rng)), judge_angle, ANGLE_HINT, kind="random"),
+        *slide_and_random(lambda: _angle_cases(_log_slide()), lambda rng: _angle_cases(_log_random(rng)),
+                          judge_angle, ANGLE_HINT),
         Group("R = I", lambda rng: _angle_cases(_log_identity(rng)), judge_angle, "R = I: theta = 0"),
         Group("theta = pi", lambda rng: _angle_cases(_angle_pi(rng)), judge_angle,
               "tr R = -1 (up to rounding): theta = pi; (tr R - 1)/2 may round a hair below -1, where acos is nan"),

@@ -17,9 +17,9 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import distance, float_array, name_the_mistake, within, within_relative
+from ..judging import distance, float_array, within, within_or_named, within_relative
 from ..model import PASS, Case, Group, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples
+from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 
 RANDOM = 200
 #: Random angles (of rodrigues and exp3) keep at least this far from 0: a
@@ -33,21 +33,6 @@ E_X, E_Y, E_Z = np.eye(3)
 
 def _arr(value) -> np.ndarray:
     return np.array(value, dtype=float)
-
-
-def _generic_axes(rng: np.random.Generator, n: int) -> list[np.ndarray]:
-    """Random unit axes with no tiny component (|component| >= 0.2)."""
-    axes = []
-    while len(axes) < n:
-        a = sampling.random_unit_vectors(rng)
-        if np.abs(a).min() >= 0.2:
-            axes.append(a)
-    return axes
-
-
-def _pi_rotation(axis: np.ndarray) -> np.ndarray:
-    """``Rot(axis, pi) = I + 2 [axis]^2 = 2 axis axis^T - I``, exactly symmetric."""
-    return 2.0 * np.outer(axis, axis) - np.eye(3)
 
 
 def _random_angles(rng: np.random.Generator, n: int, low: float, high: float) -> np.ndarray:
@@ -119,8 +104,7 @@ SKEW = Spec(
     "Skew-symmetric Matrix",
     "01_exponential_coordinates",
     (
-        Group("slide examples", lambda rng: _skew_examples(), judge_skew, SKEW_HINT, kind="slide"),
-        Group("random", _skew_random, judge_skew, SKEW_HINT, kind="random"),
+        *slide_and_random(_skew_examples, _skew_random, judge_skew, SKEW_HINT),
         integer_input(_skew_integers, judge_skew, "omega"),
         lists_and_tuples(_skew_integers, judge_skew),
         input_not_modified(lambda rng: _skew_random(rng)[:20], ("omega",)),
@@ -154,8 +138,8 @@ UNSKEW = Spec(
     "Skew-symmetric Matrix",
     "01_exponential_coordinates",
     (
-        Group("slide examples", lambda rng: _unskew_cases(_skew_examples()), judge_unskew, UNSKEW_HINT, kind="slide"),
-        Group("random", lambda rng: _unskew_cases(_skew_random(rng)), judge_unskew, UNSKEW_HINT, kind="random"),
+        *slide_and_random(lambda: _unskew_cases(_skew_examples()), lambda rng: _unskew_cases(_skew_random(rng)),
+                          judge_unskew, UNSKEW_HINT),
         integer_input(lambda: _unskew_cases(_skew_integers()), judge_unskew, "W"),
         lists_and_tuples(lambda: _unskew_cases(_skew_integers()), judge_unskew),
         input_not_modified(lambda rng: _unskew_cases(_skew_random(rng))[:20], ("W",)),
@@ -199,19 +183,12 @@ def _rotation_mistakes(case: Case) -> list[tuple[np.ndarray, str]]:
     return mistakes
 
 
-def _rotation_verdict(R, case: Case, tol: float) -> Verdict:
-    """Judge a returned rotation against the expected one; on a failure, say what it equals."""
-    verdict = within(R, case.expected, tol)
-    if verdict.ok:
-        return PASS
-    return Verdict(False, verdict.reason, name_the_mistake(R, case.expected, _rotation_mistakes(case), tol))
-
-
 def judge_rotation_matrix(case: Case, value, tol: float) -> Verdict:
+    """Judge a returned rotation against the expected one; on a failure, say what it equals."""
     R, verdict = float_array(value, (3, 3))
     if R is None:
         return verdict
-    return _rotation_verdict(R, case, tol)
+    return within_or_named(R, case.expected, tol, lambda: _rotation_mistakes(case))
 
 
 def judge_exp3_zero(case: Case, value, tol: float) -> Verdict:
@@ -258,8 +235,7 @@ RODRIGUES = Spec(
     "Rodrigues' formula",
     "01_exponential_coordinates",
     (
-        Group("slide examples", lambda rng: _rodrigues_slide(), judge_rotation_matrix, RODRIGUES_HINT, kind="slide"),
-        Group("random", _rodrigues_random, judge_rotation_matrix, RODRIGUES_HINT, kind="random"),
+        *slide_and_random(_rodrigues_slide, _rodrigues_random, judge_rotation_matrix, RODRIGUES_HINT),
         Group(
             "theta = 0",
             lambda rng: [_rodrigues_case(f"theta = 0 about {_fmt_axis(a)}", a, 0.0)
@@ -345,8 +321,7 @@ EXP3 = Spec(
     "Exponential Coordinates of Rotations",
     "01_exponential_coordinates",
     (
-        Group("slide examples", lambda rng: _exp3_slide(), judge_rotation_matrix, EXP3_HINT, kind="slide"),
-        Group("random", _exp3_random, judge_rotation_matrix, EXP3_HINT, kind="random"),
+        *slide_and_random(_exp3_slide, _exp3_random, judge_rotation_matrix, EXP3_HINT),
         Group(
             "W = 0",
             lambda rng: [_exp3_case("W = 0", [0.0, 0.0, 0.0])],

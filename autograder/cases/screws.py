@@ -37,9 +37,9 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import distance, float_array, is_the_mistake, name_the_mistake, within, within_relative
+from ..judging import distance, float_array, is_the_mistake, name_the_mistake, within, within_or_named, within_relative
 from ..model import PASS, Case, Group, Judged, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples
+from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 from .logarithm import PROBE_AXIS, RANDOM_GAP, ROUNDING_PI_AXES, _pi_rotation, _random_rotations
 from .rotations import E_X, E_Y, E_Z, FIXED_AXES
 from .transforms import transform
@@ -87,6 +87,28 @@ BOOK_T_SC = rb.rp_to_trans(rb.rodrigues([0, 0, 1], math.pi / 3), [2, 1, 0])
 # =========================================================================== screw_to_axis
 
 
+def screw_mistakes(q, s_hat, h: float, S) -> tuple[tuple[np.ndarray, str], ...]:
+    """The classic wrong screw axes of ``(q, s_hat, h)``, whose right one is ``S``, each with its diagnosis."""
+    if math.isinf(h):
+        return (
+            (np.concatenate([s_hat, np.zeros(3)]), "h = inf is a pure translation: omega = 0 and v = s_hat, "
+                                                   "S = (0, s_hat) (yours is the rotation's (s_hat, 0))"),
+            (np.concatenate([s_hat, np.cross(q, s_hat)]), "h = inf is a pure translation, S = (0, s_hat): yours is "
+                                                          "the pure rotation (h = 0) about the same axis"),
+            (swap(S), f"your result is (v, omega): {ORDER}; for h = inf, S = (0, s_hat)"),
+        )
+    return (
+        (np.concatenate([s_hat, np.cross(s_hat, q) + h * s_hat]),
+         "your v is s_hat x q + h s_hat: the sign of the cross product. v = -s_hat x q + h s_hat = q x s_hat + "
+         "h s_hat (the point at the origin, at -q from the axis, moves with omega x (-q))"),
+        (np.concatenate([s_hat, np.cross(q, s_hat)]), "your v is -s_hat x q: the pitch term h s_hat is missing "
+                                                      "(v = -s_hat x q + h s_hat)"),
+        (np.concatenate([s_hat, np.cross(q, s_hat) - h * s_hat]), "your pitch term has the wrong sign: "
+                                                                  "v = -s_hat x q + h s_hat"),
+        (swap(S), f"your result is (v, omega): {ORDER}: S = (s_hat, -s_hat x q + h s_hat)"),
+    )
+
+
 def judge_screw_to_axis(case: Case, value, tol: float) -> Verdict:
     q, s_hat, h = (np.asarray(a, dtype=float) for a in case.args)
     h = float(h)
@@ -99,29 +121,7 @@ def judge_screw_to_axis(case: Case, value, tol: float) -> Verdict:
     S, verdict = float_array(value, (6,))
     if S is None:
         return verdict
-    verdict = within(S, case.expected, tol)
-    if verdict.ok:
-        return PASS
-    if math.isinf(h):
-        mistakes = (
-            (np.concatenate([s_hat, np.zeros(3)]), "h = inf is a pure translation: omega = 0 and v = s_hat, "
-                                                   "S = (0, s_hat) (yours is the rotation's (s_hat, 0))"),
-            (np.concatenate([s_hat, np.cross(q, s_hat)]), "h = inf is a pure translation, S = (0, s_hat): yours is "
-                                                          "the pure rotation (h = 0) about the same axis"),
-            (swap(case.expected), f"your result is (v, omega): {ORDER}; for h = inf, S = (0, s_hat)"),
-        )
-    else:
-        mistakes = (
-            (np.concatenate([s_hat, np.cross(s_hat, q) + h * s_hat]),
-             "your v is s_hat x q + h s_hat: the sign of the cross product. v = -s_hat x q + h s_hat = q x s_hat + "
-             "h s_hat (the point at the origin, at -q from the axis, moves with omega x (-q))"),
-            (np.concatenate([s_hat, np.cross(q, s_hat)]), "your v is -s_hat x q: the pitch term h s_hat is missing "
-                                                          "(v = -s_hat x q + h s_hat)"),
-            (np.concatenate([s_hat, np.cross(q, s_hat) - h * s_hat]), "your pitch term has the wrong sign: "
-                                                                      "v = -s_hat x q + h s_hat"),
-            (swap(case.expected), f"your result is (v, omega): {ORDER}: S = (s_hat, -s_hat x q + h s_hat)"),
-        )
-    return Verdict(False, verdict.reason, name_the_mistake(S, case.expected, mistakes, tol))
+    return within_or_named(S, case.expected, tol, lambda: screw_mistakes(q, s_hat, h, case.expected))
 
 
 def _screw_case(label: str, q, s_hat, h) -> Case:
@@ -157,8 +157,7 @@ SCREW_TO_AXIS = Spec(
     SECTION_SCREW,
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _screw_slide(), judge_screw_to_axis, SCREW_HINT, kind="slide"),
-        Group("random", _screw_random, judge_screw_to_axis, SCREW_HINT, kind="random"),
+        *slide_and_random(_screw_slide, _screw_random, judge_screw_to_axis, SCREW_HINT),
         Group("h = 0 (a pure rotation)",
               lambda rng: [_screw_case("q = (1, 2, 3), s_hat = x, h = 0", [1, 2, 3], [1, 0, 0], 0),
                            _screw_case("q = (0, -2, 0), s_hat = (1, 0, 1)/sqrt 2, h = 0", [0, -2, 0],
@@ -235,10 +234,7 @@ def judge_exp6(case: Case, value, tol: float) -> Verdict:
     T, verdict = transform(value, tol)
     if T is None:
         return verdict
-    verdict = within(T, case.expected, tol)
-    if verdict.ok:
-        return PASS
-    return Verdict(False, verdict.reason, name_the_mistake(T, case.expected, exp6_mistakes(S), tol))
+    return within_or_named(T, case.expected, tol, lambda: exp6_mistakes(S))
 
 
 def _exp_case(label: str, S) -> Case:
@@ -289,8 +285,7 @@ EXP6 = Spec(
     SECTION_EXP,
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _exp_slide(), judge_exp6, EXP_HINT, kind="slide"),
-        Group("random", _exp_random, judge_exp6, EXP_HINT, kind="random"),
+        *slide_and_random(_exp_slide, _exp_random, judge_exp6, EXP_HINT),
         Group("omega = 0 (a pure translation)",
               lambda rng: [_exp_case("[S] theta with S = (0, 0, 0, 0, 0, 1), theta = 2", rb.vec_to_se3([0, 0, 0, 0, 0, 2])),
                            _exp_case("[S] theta = [V] of V = (0, 0, 0, 1, -2, 0.5)", rb.vec_to_se3([0, 0, 0, 1, -2, 0.5]))],
@@ -567,8 +562,7 @@ LOG6 = Spec(
     SECTION_LOG,
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _log_slide(), judge_log6, LOG_HINT, kind="slide"),
-        Group("random", _log_random, judge_log6, LOG_HINT, kind="random"),
+        *slide_and_random(_log_slide, _log_random, judge_log6, LOG_HINT),
         Group("R = I (a pure translation)", _log_translations, judge_log6,
               "R = I: theta = 0 and the motion is a pure translation, [S] theta = [[0, p], [0, 0]]"),
         Group("T = I", lambda rng: [_log_case("T = I", np.eye(4))], judge_log6, "log6(I) = 0, no motion"),

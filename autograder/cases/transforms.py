@@ -16,9 +16,9 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import distance, float_array, is_the_mistake, name_the_mistake, pair, within
+from ..judging import distance, float_array, is_the_mistake, name_the_mistake, pair, within, within_or_named
 from ..model import PASS, Case, Group, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples, ran
+from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random, ran
 
 RANDOM = 200
 BOTTOM = np.array([0.0, 0.0, 0.0, 1.0])
@@ -66,13 +66,10 @@ def judge_rp_to_trans(case: Case, value, tol: float) -> Verdict:
             return Verdict(False, verdict.reason, "this is T^T: p went into the bottom row; p goes in the last "
                            "column, and the bottom row is [0, 0, 0, 1]")
         return verdict
-    verdict = within(T, case.expected, tol)
-    if verdict.ok:
-        return PASS
     R, p = (np.asarray(a, dtype=float) for a in case.args)
-    return Verdict(False, verdict.reason, name_the_mistake(T, case.expected, (
+    return within_or_named(T, case.expected, tol, lambda: (
         (rb.rp_to_trans(R.T, p), "your top-left block is R^T: it is R itself (T = [[R, p], [0, 1]])"),
-    ), tol))
+    ))
 
 
 def _rp_case(label, R, p) -> Case:
@@ -100,8 +97,7 @@ RP_TO_TRANS = Spec(
     "Homogeneous Transformation Matrices",
     "03_homogeneous_transforms",
     (
-        Group("slide examples", lambda rng: _rp_slide(), judge_rp_to_trans, RP_HINT, kind="slide"),
-        Group("random", _rp_random, judge_rp_to_trans, RP_HINT, kind="random"),
+        *slide_and_random(_rp_slide, _rp_random, judge_rp_to_trans, RP_HINT),
         integer_input(lambda: _rp_slide()[1:] + [_rp_case("(R_b, p)", SLIDE.R_b, SLIDE.p)], judge_rp_to_trans, "R and p"),
         lists_and_tuples(lambda: _rp_slide()[1:], judge_rp_to_trans),
         input_not_modified(lambda rng: _rp_random(rng)[:20], ("R", "p")),
@@ -143,6 +139,14 @@ def _trans_case(label, T) -> Case:
     return Case(label, (T,), rb.trans_to_rp(T))
 
 
+def _trans_slide() -> list[Case]:
+    return [_trans_case(n, T) for n, T in _slide_transforms()]
+
+
+def _trans_random(rng, n=RANDOM) -> list[Case]:
+    return [_trans_case(f"random T {k + 1}", T) for k, T in enumerate(_random_transforms(rng, n))]
+
+
 TRANS_TO_RP_HINT = (
     "slide 'Homogeneous Transformation Matrices': R is the top-left 3x3 block of T, p the first three "
     "entries of its last column (a 1-D array of shape (3,))"
@@ -154,14 +158,10 @@ TRANS_TO_RP = Spec(
     "Homogeneous Transformation Matrices",
     "03_homogeneous_transforms",
     (
-        Group("slide examples", lambda rng: [_trans_case(n, T) for n, T in _slide_transforms()],
-              judge_trans_to_rp, TRANS_TO_RP_HINT, kind="slide"),
-        Group("random", lambda rng: [_trans_case(f"random T {k + 1}", T) for k, T in enumerate(_random_transforms(rng))],
-              judge_trans_to_rp, TRANS_TO_RP_HINT, kind="random"),
-        integer_input(lambda: [_trans_case(n, T) for n, T in _slide_transforms()[1:]], judge_trans_to_rp, "T"),
-        lists_and_tuples(lambda: [_trans_case(n, T) for n, T in _slide_transforms()[1:]], judge_trans_to_rp),
-        input_not_modified(lambda rng: [_trans_case(f"random T {k + 1}", T) for k, T in enumerate(_random_transforms(rng, 20))],
-                           ("T",)),
+        *slide_and_random(_trans_slide, _trans_random, judge_trans_to_rp, TRANS_TO_RP_HINT),
+        integer_input(lambda: _trans_slide()[1:], judge_trans_to_rp, "T"),
+        lists_and_tuples(lambda: _trans_slide()[1:], judge_trans_to_rp),
+        input_not_modified(lambda rng: _trans_random(rng, 20), ("T",)),
     ),
 )
 
@@ -211,20 +211,21 @@ def _inv_slide() -> list[Case]:
     return [_inv_case(n, T) for n, T in _slide_transforms()[1:]] + [_inv_case("T_bc", T_bc)]
 
 
+def _inv_random(rng, n=RANDOM) -> list[Case]:
+    return [_inv_case(f"random T {k + 1}", T) for k, T in enumerate(_random_transforms(rng, n))]
+
+
 TRANS_INV = Spec(
     "trans_inv",
     "trans_inv(T)",
     "Properties of Transformation Matrices",
     "03_homogeneous_transforms",
     (
-        Group("slide examples", lambda rng: _inv_slide(), judge_trans_inv, TRANS_INV_HINT, kind="slide"),
-        Group("random", lambda rng: [_inv_case(f"random T {k + 1}", T) for k, T in enumerate(_random_transforms(rng))],
-              judge_trans_inv, TRANS_INV_HINT, kind="random"),
+        *slide_and_random(_inv_slide, _inv_random, judge_trans_inv, TRANS_INV_HINT),
         Group("T = I", lambda rng: [_inv_case("T = I", np.eye(4))], judge_trans_inv, TRANS_INV_HINT),
         integer_input(lambda: _inv_slide(), judge_trans_inv, "T"),
         lists_and_tuples(lambda: _inv_slide()[:2], judge_trans_inv),
-        input_not_modified(lambda rng: [_inv_case(f"random T {k + 1}", T) for k, T in enumerate(_random_transforms(rng, 20))],
-                           ("T",)),
+        input_not_modified(lambda rng: _inv_random(rng, 20), ("T",)),
     ),
 )
 
@@ -413,8 +414,7 @@ TRANSFORM_POINT = Spec(
     "Homogeneous Coordinates",
     "03_homogeneous_transforms",
     (
-        Group("slide examples", lambda rng: _tp_slide(), judge_transform_point, TP_HINT, kind="slide"),
-        Group("random", _tp_random, judge_transform_point, TP_HINT, kind="random"),
+        *slide_and_random(_tp_slide, _tp_random, judge_transform_point, TP_HINT),
         integer_input(lambda: _tp_slide(), judge_transform_point, "T and x"),
         lists_and_tuples(lambda: _tp_slide()[:2], judge_transform_point),
         input_not_modified(lambda rng: _tp_random(rng, 20), ("T", "x")),

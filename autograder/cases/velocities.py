@@ -29,9 +29,9 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import float_array, is_the_mistake, name_the_mistake, within
+from ..judging import float_array, is_the_mistake, within_or_named
 from ..model import PASS, Case, Group, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples
+from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 
 RANDOM = 200
 NOTEBOOK = "05_velocities_and_twists"
@@ -88,13 +88,31 @@ def _T_bc() -> np.ndarray:
 CAR_T_SB = np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]])
 CAR_V_S = np.array([0.0, 0, 2, -2, -4, 0])
 CAR_V_B = np.array([0.0, 0, -2, 2.8, 4, 0])
+#: The twists of the slide examples of vec_to_se3 and se3_to_vec: (the label of V, the label of [V], V).
+SLIDE_TWISTS = (
+    ("V = (1, 2, 3, 4, 5, 6)", "[V] of V = (1, 2, 3, 4, 5, 6)", [1, 2, 3, 4, 5, 6]),
+    ("V_s of the car (Lynch & Park 3.3.2): (0, 0, 2, -2, -4, 0)", "[V_s] of the car (Lynch & Park 3.3.2)", CAR_V_S),
+    ("V_b of the car: (0, 0, -2, 2.8, 4, 0)", "[V_b] of the car", CAR_V_B),
+)
 
 
 # =========================================================================== vec_to_se3
 
 
+def vec_to_se3_mistakes(V) -> list[tuple[np.ndarray, str]]:
+    """The classic wrong [V] of the twist ``V``, each with its diagnosis."""
+    V = np.asarray(V, dtype=float)
+    transposed = rb.vec_to_se3(V)
+    transposed[:3, :3] = transposed[:3, :3].T
+    return [
+        (rb.vec_to_se3(swap(V)), f"you read V as (v, omega): [omega] was built from V[3:] and V[:3] went into the "
+                                 f"last column. {ORDER}: [omega] from V[:3], v = V[3:] in the last column"),
+        (transposed, "your top-left block is [omega]^T = -[omega]: [omega] = [[0, -w3, w2], [w3, 0, -w1], "
+                     "[-w2, w1, 0]] (notebook 1's skew)"),
+    ]
+
+
 def judge_vec_to_se3(case: Case, value, tol: float) -> Verdict:
-    V = np.asarray(case.args[0], dtype=float)
     expected = case.expected
     if type(value) is np.ndarray and value.shape == (4, 4) and value.dtype.kind == "f" and np.any(value[3] != 0) \
             and is_the_mistake(value, expected.T, expected, tol):
@@ -103,17 +121,7 @@ def judge_vec_to_se3(case: Case, value, tol: float) -> Verdict:
     S, verdict = se3_matrix(value)
     if S is None:
         return verdict
-    verdict = within(S, expected, tol)
-    if verdict.ok:
-        return PASS
-    transposed = expected.copy()
-    transposed[:3, :3] = expected[:3, :3].T
-    return Verdict(False, verdict.reason, name_the_mistake(S, expected, (
-        (rb.vec_to_se3(swap(V)), f"you read V as (v, omega): [omega] was built from V[3:] and V[:3] went into the "
-                                 f"last column. {ORDER}: [omega] from V[:3], v = V[3:] in the last column"),
-        (transposed, "your top-left block is [omega]^T = -[omega]: [omega] = [[0, -w3, w2], [w3, 0, -w1], "
-                     "[-w2, w1, 0]] (notebook 1's skew)"),
-    ), tol))
+    return within_or_named(S, expected, tol, lambda: vec_to_se3_mistakes(case.args[0]))
 
 
 def _V_case(label: str, V) -> Case:
@@ -122,11 +130,7 @@ def _V_case(label: str, V) -> Case:
 
 
 def _vec_slide() -> list[Case]:
-    return [
-        _V_case("V = (1, 2, 3, 4, 5, 6)", [1, 2, 3, 4, 5, 6]),
-        _V_case("V_s of the car (Lynch & Park 3.3.2): (0, 0, 2, -2, -4, 0)", CAR_V_S),
-        _V_case("V_b of the car: (0, 0, -2, 2.8, 4, 0)", CAR_V_B),
-    ]
+    return [_V_case(label, V) for label, _, V in SLIDE_TWISTS]
 
 
 def _vec_random(rng, n=RANDOM) -> list[Case]:
@@ -142,8 +146,7 @@ VEC_TO_SE3 = Spec(
     SECTION_TWISTS,
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _vec_slide(), judge_vec_to_se3, VEC_HINT, kind="slide"),
-        Group("random", _vec_random, judge_vec_to_se3, VEC_HINT, kind="random"),
+        *slide_and_random(_vec_slide, _vec_random, judge_vec_to_se3, VEC_HINT),
         Group("omega = 0 (a pure translation)",
               lambda rng: [_V_case("V = (0, 0, 0, 1, 2, 3)", [0, 0, 0, 1, 2, 3]),
                            _V_case("V = (0, 0, 0, 0, 0, 1)", [0, 0, 0, 0, 0, 1])],
@@ -162,6 +165,18 @@ VEC_TO_SE3 = Spec(
 # =========================================================================== se3_to_vec
 
 
+def se3_to_vec_mistakes(V) -> list[tuple[np.ndarray, str]]:
+    """The classic wrong twists read from [V], ``V`` the right one, each with its diagnosis."""
+    V = np.asarray(V, dtype=float)
+    return [
+        (swap(V), f"your result is (v, omega): {ORDER}: omega = (S_32, S_13, S_21) first, then "
+                  "v = (S_14, S_24, S_34)"),
+        (np.concatenate([-V[:3], V[3:]]),
+         "your omega is -omega: it reads the entries above the diagonal (S_23, S_31, S_12); [omega]'s vector is "
+         "(S_32, S_13, S_21), in numpy S[2, 1], S[0, 2], S[1, 0] (notebook 1's unskew)"),
+    ]
+
+
 def judge_se3_to_vec(case: Case, value, tol: float) -> Verdict:
     if type(value) is np.ndarray and value.shape == (4, 4):
         return Verdict(False, "the result should have shape (6,), got shape (4, 4)",
@@ -169,17 +184,7 @@ def judge_se3_to_vec(case: Case, value, tol: float) -> Verdict:
     V, verdict = float_array(value, (6,))
     if V is None:
         return verdict
-    expected = case.expected
-    verdict = within(V, expected, tol)
-    if verdict.ok:
-        return PASS
-    return Verdict(False, verdict.reason, name_the_mistake(V, expected, (
-        (swap(expected), f"your result is (v, omega): {ORDER}: omega = (S_32, S_13, S_21) first, then "
-                         "v = (S_14, S_24, S_34)"),
-        (np.concatenate([-expected[:3], expected[3:]]),
-         "your omega is -omega: it reads the entries above the diagonal (S_23, S_31, S_12); [omega]'s vector is "
-         "(S_32, S_13, S_21), in numpy S[2, 1], S[0, 2], S[1, 0] (notebook 1's unskew)"),
-    ), tol))
+    return within_or_named(V, case.expected, tol, lambda: se3_to_vec_mistakes(case.expected))
 
 
 def _S_case(label: str, V) -> Case:
@@ -188,11 +193,7 @@ def _S_case(label: str, V) -> Case:
 
 
 def _se3_slide() -> list[Case]:
-    return [
-        _S_case("[V] of V = (1, 2, 3, 4, 5, 6)", [1, 2, 3, 4, 5, 6]),
-        _S_case("[V_s] of the car (Lynch & Park 3.3.2)", CAR_V_S),
-        _S_case("[V_b] of the car", CAR_V_B),
-    ]
+    return [_S_case(label, V) for _, label, V in SLIDE_TWISTS]
 
 
 def _se3_random(rng, n=RANDOM) -> list[Case]:
@@ -208,8 +209,7 @@ SE3_TO_VEC = Spec(
     SECTION_TWISTS,
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _se3_slide(), judge_se3_to_vec, SE3_HINT, kind="slide"),
-        Group("random", _se3_random, judge_se3_to_vec, SE3_HINT, kind="random"),
+        *slide_and_random(_se3_slide, _se3_random, judge_se3_to_vec, SE3_HINT),
         Group("omega = 0 (a pure translation)", lambda rng: [_S_case("[V] of V = (0, 0, 0, 1, 2, 3)", [0, 0, 0, 1, 2, 3])],
               judge_se3_to_vec, "omega = 0: the top-left block is zero, V = (0, 0, 0, v)"),
         integer_input(lambda: _se3_slide()[:2], judge_se3_to_vec, "S"),
@@ -259,10 +259,7 @@ def judge_adjoint(case: Case, value, tol: float) -> Verdict:
     Ad, verdict = float_array(value, (6, 6))
     if Ad is None:
         return verdict
-    verdict = within(Ad, case.expected, tol)
-    if verdict.ok:
-        return PASS
-    return Verdict(False, verdict.reason, name_the_mistake(Ad, case.expected, adjoint_mistakes(case.args[0]), tol))
+    return within_or_named(Ad, case.expected, tol, lambda: adjoint_mistakes(case.args[0]))
 
 
 def _Ad_case(label: str, T) -> Case:
@@ -291,8 +288,7 @@ ADJOINT = Spec(
     SECTION_ADJOINT,
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _ad_slide(), judge_adjoint, AD_HINT, kind="slide"),
-        Group("random", _ad_random, judge_adjoint, AD_HINT, kind="random"),
+        *slide_and_random(_ad_slide, _ad_random, judge_adjoint, AD_HINT),
         Group("T = I", lambda rng: [_Ad_case("T = I", np.eye(4))], judge_adjoint, "Ad_I is the 6x6 identity"),
         Group("p = 0 (a pure rotation)",
               lambda rng: [_Ad_case("T = Rot(z, 90 deg)", rb.rp_to_trans(np.round(rb.rodrigues([0, 0, 1], math.pi / 2), 12) + 0.0, [0, 0, 0])),
@@ -343,10 +339,7 @@ def judge_twist_in_space(case: Case, value, tol: float) -> Verdict:
     V, verdict = float_array(value, (6,))
     if V is None:
         return verdict
-    verdict = within(V, case.expected, tol)
-    if verdict.ok:
-        return PASS
-    return Verdict(False, verdict.reason, name_the_mistake(V, case.expected, twist_mistakes(*case.args), tol))
+    return within_or_named(V, case.expected, tol, lambda: twist_mistakes(*case.args))
 
 
 def _tw_case(label: str, T_sb, V_b) -> Case:
@@ -376,8 +369,7 @@ TWIST_IN_SPACE = Spec(
     "Lynch & Park 3.3.2 (the body and the spatial twist, V_s = Ad_(T_sb) V_b)",
     NOTEBOOK,
     (
-        Group("slide examples", lambda rng: _tw_slide(), judge_twist_in_space, TW_HINT, kind="slide"),
-        Group("random", _tw_random, judge_twist_in_space, TW_HINT, kind="random"),
+        *slide_and_random(_tw_slide, _tw_random, judge_twist_in_space, TW_HINT),
         Group("T_sb = I", lambda rng: [_tw_case("T_sb = I, V_b = (1, 2, 3, 4, 5, 6)", np.eye(4), [1, 2, 3, 4, 5, 6])],
               judge_twist_in_space, "T_sb = I: {b} is {s}, so V_s = V_b"),
         Group("v_b = 0 (a pure rotation)",
