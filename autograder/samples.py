@@ -53,10 +53,8 @@ def log3(R):
     return theta / (2 * np.sin(theta)) * (R - R.T)
 '''
 
-LOG3_MODERN_ROBOTICS = '''\
-def log3(R):
-    """Modern Robotics' MatrixLog3, ported: (tr R - 1)/2 tested exactly against 1 and -1."""
-    R = np.asarray(R, dtype=float)
+#: The body of Modern Robotics' MatrixLog3, ported: (tr R - 1)/2 tested exactly against 1 and -1.
+MATRIX_LOG3_BODY = '''\
     acos_input = (np.trace(R) - 1) / 2.0
     if acos_input >= 1:
         return np.zeros((3, 3))
@@ -71,6 +69,12 @@ def log3(R):
     theta = np.arccos(acos_input)
     return theta / 2.0 / np.sin(theta) * (R - R.T)
 '''
+
+LOG3_MODERN_ROBOTICS = '''\
+def log3(R):
+    """Modern Robotics' MatrixLog3, ported: (tr R - 1)/2 tested exactly against 1 and -1."""
+    R = np.asarray(R, dtype=float)
+''' + MATRIX_LOG3_BODY
 
 LOG3_ISCLOSE = '''\
 def log3(R):
@@ -229,20 +233,7 @@ def exp6(S):
 LOG6_MODERN_ROBOTICS = '''\
 def matrix_log3(R):
     # Modern Robotics' MatrixLog3, ported: (tr R - 1)/2 tested exactly against 1 and -1
-    acos_input = (np.trace(R) - 1) / 2.0
-    if acos_input >= 1:
-        return np.zeros((3, 3))
-    if acos_input <= -1:
-        if abs(1 + R[2, 2]) >= 1e-6:
-            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
-        elif abs(1 + R[1, 1]) >= 1e-6:
-            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
-        else:
-            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
-        return hat(np.pi * w)
-    theta = np.arccos(acos_input)
-    return theta / 2.0 / np.sin(theta) * (R - R.T)
-
+''' + MATRIX_LOG3_BODY + '''
 
 def log6(T):
     # Modern Robotics' MatrixLog6, ported: on MatrixLog3, theta by acos, the coefficient by subtraction
