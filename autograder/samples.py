@@ -39,19 +39,30 @@ def log3(R):
     return theta / (2 * np.sin(theta)) * (R - R.T)
 '''
 
-LOG3_R33_ONLY = '''\
-def log3(R):
-    """Only the first of the slide's three formulas at theta = pi: divides by zero when r33 = -1."""
-    R = np.asarray(R, dtype=float)
-    c = (np.trace(R) - 1) / 2
-    if abs(c - 1) < 1e-12:
-        return np.zeros((3, 3))
-    if abs(c + 1) < 1e-9:
+
+def _variant(source: str, *edits: tuple[str, str]) -> str:
+    """``source`` with each ``(old, new)`` replaced; ``old`` must be in it (else the variant would be ``source``)."""
+    for old, new in edits:
+        if old not in source:
+            raise ValueError(f"a sample variant's edit does not apply: {old!r} is not in its source")
+        source = source.replace(old, new)
+    return source
+
+
+#: The textbook's log3 with only the first of its three formulas at theta = pi.
+LOG3_R33_ONLY = _variant(LOG3_TEXTBOOK, (
+    "The slides' algorithm as textbooks write it: acos, and the three formulas at tr R = -1.",
+    "Only the first of the slide's three formulas at theta = pi: divides by zero when r33 = -1.",
+), ('''\
+        if abs(1 + R[2, 2]) > 1e-6:
+            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
+        elif abs(1 + R[1, 1]) > 1e-6:
+            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
+        else:
+            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
+''', '''\
         w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
-        return hat(np.pi * w)
-    theta = np.arccos(c)
-    return theta / (2 * np.sin(theta)) * (R - R.T)
-'''
+'''))
 
 #: The body of Modern Robotics' MatrixLog3, ported: (tr R - 1)/2 tested exactly against 1 and -1.
 MATRIX_LOG3_BODY = '''\
