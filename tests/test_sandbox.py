@@ -568,22 +568,16 @@ def test_links_out_of_the_students_folder_are_refused(attacked):
     assert "symbolic link" in attacked["results"]["n-folder-link"]["output"]
 
 
-def test_a_deeply_nested_notebook_is_a_zero_with_its_reason(attacked):
-    got = scores(attacked, "o-nested")
-    assert got["log3"] == 0 and got["skew"] == FULL["skew"]
-    assert "nested too deeply" in attacked["results"]["o-nested"]["output"]
-
-
-def test_a_fifo_named_like_a_notebook_is_reported_not_waited_for(attacked):
-    got = scores(attacked, "p-fifo")
-    assert got["skew"] == 0 and got["log3"] == FULL["log3"]
-    assert "not a regular file" in attacked["results"]["p-fifo"]["output"]
-
-
-def test_a_notebook_of_50000_cells_is_refused_by_its_size(attacked):
-    got = scores(attacked, "s-cells")
-    assert got["trans_inv"] == 0 and got["log3"] == FULL["log3"]
-    assert "has 50" in attacked["results"]["s-cells"]["output"]
+@pytest.mark.parametrize("student, refused, graded, reason", [
+    ("o-nested", "log3", "skew", "nested too deeply"),
+    ("p-fifo", "skew", "log3", "not a regular file"),  # reported, not waited for
+    ("s-cells", "trans_inv", "log3", "has 50"),  # 50000 cells: refused by its size
+], ids=["deeply nested", "a fifo named like a notebook", "50000 cells"])
+def test_a_notebook_that_cannot_be_read_is_a_zero_with_its_reason(attacked, student, refused, graded, reason):
+    """The functions of that notebook score zero, the output says why, the student's other notebooks are graded."""
+    got = scores(attacked, student)
+    assert got[refused] == 0 and got[graded] == FULL[graded]
+    assert reason in attacked["results"][student]["output"]
 
 
 def test_libraries_that_compute_the_answer_score_zero(attacked):
