@@ -545,9 +545,9 @@ def test_forged_replies_cost_their_own_notebook_at_most(attacked):
     """Lines forged into the pipe are judged as the forger's own results: they cannot help, nor reach anyone else."""
     got = scores(attacked, "j-forges")
     assert got["trans_to_rp"] < FULL["trans_to_rp"]
-    from autograder.cases import SPECS
+    from autograder.cases import specs_of
 
-    for name, spec in SPECS.items():
+    for name, spec in specs_of(ASSIGNMENT).items():
         if spec.notebook != "03_homogeneous_transforms":
             assert got[name] == FULL[name], name
 

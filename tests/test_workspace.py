@@ -20,7 +20,7 @@ import nbformat
 import pytest
 
 from autograder import workspace
-from autograder.course import ASSIGNMENT, ROOT, nbgrader_metadata
+from autograder.course import ASSIGNMENT, ASSIGNMENTS, ROOT, nbgrader_metadata
 from tests.jupyter import VENV, Lab, copy_course, python_env
 
 ANSWER = "def log3(R):\n    # my own log3, written in the lab\n    return R\n"
@@ -72,7 +72,8 @@ def test_a_notebook_saved_in_the_lab_survives_make_release_and_make_demo(tmp_pat
     for target in ("release", "demo"):
         done = _make(course, target)
         assert saved.read_bytes() == edited, f"make {target} changed the student's notebook"
-    assert (course / "grading" / "results" / "reference" / "results.json").is_file()  # the demo did run
+    assert all((course / "grading" / "results" / a / "reference" / "results.json").is_file()  # the demo did run
+                   for a in ASSIGNMENTS)
     assert {k: v[0] for k, v in _snapshot(course / "notebooks").items()} == {k: v[0] for k, v in release.items()}
     assert "up to date with the release" in _make(course, "workspace").stdout
 
@@ -104,7 +105,7 @@ def _release_copy(tmp_path: Path) -> Path:
 
 def test_a_newer_release_is_offered_and_taken_only_on_request(tmp_path):
     release, work = _release_copy(tmp_path), tmp_path / "work"
-    assert len(workspace.sync(work, release).seeded) == 4
+    assert len(workspace.sync(work, release).seeded) == sum(map(len, ASSIGNMENTS.values()))  # every notebook
     name = f"{ASSIGNMENT}/02_matrix_logarithm.ipynb"
     _edit_answer(work / name, "log3", ANSWER)
     mine = (work / name).read_bytes()
@@ -138,7 +139,9 @@ def test_a_copy_the_kit_did_not_make_is_judged_by_its_cells(tmp_path):
     old.cells = [c for c in old.cells if c.cell_type != "markdown"][:-1] + old.cells[-1:]  # an older release
     nbformat.write(old, work / ASSIGNMENT / "03_homogeneous_transforms.ipynb")
     status = workspace.sync(work, release)
-    assert status.seeded == [f"{ASSIGNMENT}/02_matrix_logarithm.ipynb", f"{ASSIGNMENT}/04_using_transforms.ipynb"]
+    assert status.seeded == [f"{ASSIGNMENT}/02_matrix_logarithm.ipynb", f"{ASSIGNMENT}/04_using_transforms.ipynb",
+                             *(f"{a}/{stem}.ipynb" for a, stems in ASSIGNMENTS.items() if a != ASSIGNMENT
+                               for stem in stems)]  # the missing ones, the other assignment's too
     assert status.newer == [f"{ASSIGNMENT}/03_homogeneous_transforms.ipynb"]
 
 
