@@ -175,32 +175,51 @@ LOG3_DIGITS = "that log3 loses digits near pi"
 LOG3_PI_SKIPPED = "has a theta = pi branch that works: it gives the right log for Rot((1, 2, 2)/3, pi)"
 RIGHT_STEP = "and that step is right: what is wrong is"
 
+
+
+def wrong_on_floats(phrase: str, *groups: str, integers: bool = True, lists: bool = True) -> dict[str, str]:
+    """The expected failures of a mistake that every float input shows.
+
+    Parameters
+    ----------
+    phrase
+        What the hint must say on the slide examples, the random cases and ``groups``.
+    *groups
+        The spec's edge groups that catch the mistake too.
+    integers, lists
+        Whether the integer and the list-and-tuple groups fail as well; they are told that the mistake
+        is not about their inputs (the float version fails too).
+
+    Returns
+    -------
+    dict
+        group that must fail -> a phrase its hint must hold.
+    """
+    expected = dict.fromkeys(("slide examples", "random", *groups), phrase)
+    if integers:
+        expected["integer input"] = NOT_INTEGERS
+    if lists:
+        expected["lists and tuples"] = NOT_LISTS
+    return expected
+
+
 #: mutant -> (function, implementation, {group that must fail: a phrase its hint must hold})
 MUTANTS = {
-    "skew transposed": ("skew", m.skew_transposed, {
-        "slide examples": "[omega]^T", "random": "[omega]^T", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+    "skew transposed": ("skew", m.skew_transposed, wrong_on_floats("[omega]^T")),
     "skew keeps integers": ("skew", m.skew_keeps_integers, {
         "integer input": "only integer inputs fail (the float version passes): your result is an integer array"}),
-    "unskew reads the wrong entries": ("unskew", m.unskew_wrong_entries, {
-        "slide examples": "-omega", "random": "-omega", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "rodrigues with (1 + cos)": ("rodrigues", m.rodrigues_one_plus_cos, {
+    "unskew reads the wrong entries": ("unskew", m.unskew_wrong_entries, wrong_on_floats("-omega")),
+    "rodrigues with (1 + cos)": ("rodrigues", m.rodrigues_one_plus_cos, wrong_on_floats(
         # (not "lists and tuples": its angles are 90 deg, where 1 + cos = 1 - cos)
-        "slide examples": "(1 + cos theta)", "random": "(1 + cos theta)", "theta = 0": "(1 + cos theta)",
-        "theta = pi": "(1 + cos theta)", "integer input": NOT_INTEGERS}),
-    "rodrigues converts theta from degrees": ("rodrigues", m.rodrigues_converts_degrees, {
-        "slide examples": "theta converted from degrees", "random": "theta converted from degrees",
-        "theta = pi": "theta converted from degrees", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "rodrigues without the square": ("rodrigues", m.rodrigues_no_square, {
-        "slide examples": "not squared", "random": "not squared", "theta = pi": "not squared",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "exp3 does not normalise the axis": ("exp3", m.exp3_unnormalised, {
-        "slide examples": "w = unskew(W) itself as the axis", "random": "w = unskew(W) itself as the axis",
-        "theta = pi": "w = unskew(W) itself as the axis", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS,
-        "tiny theta": "w = unskew(W) itself as the axis"}),
-    "exp3 reads the axis of W^T": ("exp3", m.exp3_axis_from_transpose, {
-        "slide examples": "this is R^T", "random": "this is R^T", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "tiny theta": "this is R^T"}),
+        "(1 + cos theta)", "theta = 0", "theta = pi", lists=False)),
+    "rodrigues converts theta from degrees": ("rodrigues", m.rodrigues_converts_degrees, wrong_on_floats(
+        "theta converted from degrees", "theta = pi")),
+    "rodrigues without the square": ("rodrigues", m.rodrigues_no_square, wrong_on_floats(
+        "not squared", "theta = pi")),
+    "exp3 does not normalise the axis": ("exp3", m.exp3_unnormalised, wrong_on_floats(
+        "w = unskew(W) itself as the axis", "theta = pi", "tiny theta")),
+    "exp3 reads the axis of W^T": ("exp3", m.exp3_axis_from_transpose, wrong_on_floats(
+        "this is R^T", "tiny theta")),
     "exp3 divides by zero at W = 0": ("exp3", m.exp3_divides_by_zero, {"W = 0": "0/0 = nan"}),
     "exp3 returns the zero matrix at W = 0": ("exp3", m.exp3_zero_matrix_at_zero, {
         "W = 0": "e^0 is the identity, not the zero matrix"}),
@@ -267,9 +286,8 @@ MUTANTS = {
     "log3 in degrees": ("log3", m.log3_degrees, {
         **{g.name: DEGREES for g in SPECS["log3"].groups if g.name not in ("R = I", "input not modified")},
         "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "log3 returns theta in (pi, 2 pi)": ("log3", m.log3_beyond_pi, {
-        "slide examples": BEYOND_PI, "random": BEYOND_PI, "theta near pi": BEYOND_PI, "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "tiny theta": BEYOND_PI, "theta just below pi": BEYOND_PI}),
+    "log3 returns theta in (pi, 2 pi)": ("log3", m.log3_beyond_pi, wrong_on_floats(
+        BEYOND_PI, "theta near pi", "tiny theta", "theta just below pi")),
     "log3 needs arrays": ("log3", m.log3_needs_arrays, {
         "lists and tuples": "only lists and tuples fail (the float version passes): with lists and tuples the call "
                             "raises AttributeError"}),
@@ -279,31 +297,24 @@ MUTANTS = {
         "theta = pi": "lies a rounding error outside [-1, 1], where np.arccos gives nan",
         "tiny theta": "your theta is acos((tr R - 1)/2)", "theta just below pi": "your theta is acos((tr R - 1)/2)"}),
     "rotation_angle by asin": ("rotation_angle", m.rotation_angle_asin, {
-        "slide examples": "this is pi - theta", "random": "this is pi - theta",
-        "theta = pi": "sin(theta) = 0 both at theta = 0 (R = I) and at theta = pi",
-        "theta near pi": "this is pi - theta", "theta just below pi": "this is pi - theta",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+        **wrong_on_floats("this is pi - theta", "theta near pi", "theta just below pi"),
+        "theta = pi": "sin(theta) = 0 both at theta = 0 (R = I) and at theta = pi"}),
     "rotation_angle in degrees": ("rotation_angle", m.rotation_angle_degrees, {
         **{g.name: DEGREES for g in SPECS["rotation_angle"].groups if g.name not in ("R = I", "input not modified")},
         "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "rp_to_trans transposed": ("rp_to_trans", m.rp_to_trans_transposed, {
-        "slide examples": "this is T^T", "random": "this is T^T", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+    "rp_to_trans transposed": ("rp_to_trans", m.rp_to_trans_transposed, wrong_on_floats("this is T^T")),
     "trans_to_rp returns a (3, 1) column": ("trans_to_rp", m.trans_to_rp_column, {
-        "slide examples": "1-D", "random": "1-D", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS,
+        **wrong_on_floats("1-D"),
         "input not modified": "is a column of shape (3, 1), not a 1-D vector"}),
-    "trans_inv uses R instead of R^T": ("trans_inv", m.trans_inv_R_not_RT, {
-        "slide examples": "with R^T where you used R", "random": "with R^T where you used R",
-        "integer input": NOT_INTEGERS}),
-    "trans_inv without the minus sign": ("trans_inv", m.trans_inv_no_minus, {
-        "slide examples": "the minus sign is missing", "random": "the minus sign is missing",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "trans_inv uses R instead of R^T": ("trans_inv", m.trans_inv_R_not_RT, wrong_on_floats(
+        "with R^T where you used R", lists=False)),
+    "trans_inv without the minus sign": ("trans_inv", m.trans_inv_no_minus, wrong_on_floats(
+        "the minus sign is missing")),
     "trans_inv with -p": ("trans_inv", m.trans_inv_unrotated, {
+        **wrong_on_floats("your translation is -p"),
         # on T_sb, -p and R^T p are the same vector: both mistakes are named there
-        "slide examples": "fits more than one mistake", "random": "your translation is -p",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "trans_inv returns T": ("trans_inv", m.trans_inv_returns_T, {
-        "slide examples": T_ITSELF, "random": T_ITSELF, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+        "slide examples": "fits more than one mistake"}),
+    "trans_inv returns T": ("trans_inv", m.trans_inv_returns_T, wrong_on_floats(T_ITSELF)),
     "trans_inv modifies its input": ("trans_inv", m.trans_inv_in_place, {
         "input not modified": "the call changed its input T in place"}),
     "to_homogeneous prepends the 1": ("to_homogeneous", m.to_homogeneous_prepends, {
@@ -319,25 +330,22 @@ MUTANTS = {
         "w = 0": "the call raises ZeroDivisionError, and the exercise asks for ValueError"}),
     "from_homogeneous divides in place": ("from_homogeneous", m.from_homogeneous_in_place, {
         "input not modified": "the call changed its input xh in place"}),
-    "transform_point forgets p": ("transform_point", m.transform_point_no_translation, {
-        "slide examples": "translation p is missing", "random": "translation p is missing",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "transform_point forgets p": ("transform_point", m.transform_point_no_translation, wrong_on_floats(
+        "translation p is missing")),
     "transform_point keeps the homogeneous 1": ("transform_point", m.transform_point_homogeneous, {
-        "slide examples": "homogeneous 4-vector", "random": "homogeneous 4-vector", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "input not modified": "one entry too many"}),
+        **wrong_on_floats("homogeneous 4-vector"),
+        "input not modified": "one entry too many"}),
     "transform_point keeps integers": ("transform_point", m.transform_point_keeps_integers, {
         "integer input": "only integer inputs fail (the float version passes): your result is an integer array"}),
     "transform_point uses R^T": ("transform_point", m.transform_point_transposed, {
         # the slides' R_sb and R_sc are symmetric: only random transforms tell R^T from R
         "random": "your result is R^T x + p"}),
-    "displace_fixed and displace_body swapped (fixed)": ("displace_fixed", m.displace_fixed_swapped, {
-        "slide examples": "T multiplies from the left", "random": "T multiplies from the left",
-        "pure rotation and pure translation": "T multiplies from the left", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
-    "displace_fixed and displace_body swapped (body)": ("displace_body", m.displace_body_swapped, {
-        "slide examples": "T multiplies from the right", "random": "T multiplies from the right",
-        "pure rotation and pure translation": "T multiplies from the right", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+    "displace_fixed and displace_body swapped (fixed)": (
+        "displace_fixed", m.displace_fixed_swapped,
+        wrong_on_floats("T multiplies from the left", "pure rotation and pure translation")),
+    "displace_fixed and displace_body swapped (body)": (
+        "displace_body", m.displace_body_swapped,
+        wrong_on_floats("T multiplies from the right", "pure rotation and pure translation")),
     "displace_fixed keeps integers": ("displace_fixed", m.displace_fixed_keeps_integers, {
         "integer input": "only integer inputs fail"}),
     "worked numbers in degrees": ("worked_numbers", m.worked_numbers_degrees, {
@@ -350,16 +358,13 @@ MUTANTS = {
         "T_bc": "this is T_cb = T_sc^-1 T_sb"}),
     "worked numbers with T_bc = T_sc T_sb^-1": ("worked_numbers", m.worked_numbers_wrong_order, {
         "T_bc": "whose subscripts do not chain"}),
-    "axis_angle not divided by 2 sin theta": ("axis_angle", m.axis_angle_not_halved, {
-        "slide examples": NOT_HALVED, "random": NOT_HALVED, "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "tiny theta": NOT_HALVED}),
+    "axis_angle not divided by 2 sin theta": ("axis_angle", m.axis_angle_not_halved, wrong_on_floats(
+        NOT_HALVED, "tiny theta")),
     "worked numbers with -p_bc": ("worked_numbers", m.worked_numbers_minus_p, {"T_cb": "your position is -p_bc"}),
-    "rodrigues subtracting the last term": ("rodrigues", m.rodrigues_minus_square, {
-        "slide examples": "subtracts the last term", "random": "subtracts the last term",
-        "theta = pi": "subtracts the last term", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "rodrigues converts theta to degrees": ("rodrigues", m.rodrigues_converts_to_degrees, {
-        "slide examples": "theta converted to degrees", "random": "theta converted to degrees",
-        "theta = pi": "theta converted to degrees", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "rodrigues subtracting the last term": ("rodrigues", m.rodrigues_minus_square, wrong_on_floats(
+        "subtracts the last term", "theta = pi")),
+    "rodrigues converts theta to degrees": ("rodrigues", m.rodrigues_converts_to_degrees, wrong_on_floats(
+        "theta converted to degrees", "theta = pi")),
     "rodrigues truncating integers": ("rodrigues", m.rodrigues_truncates_integers, {
         "integer input": "depends on the type of its input"}),
     "axis_angle returns the zero axis at R = I": ("axis_angle", m.axis_angle_zero_axis_at_identity, {
@@ -367,9 +372,8 @@ MUTANTS = {
     "axis_angle returns a negative theta": ("axis_angle", m.axis_angle_negative_angle, {
         **{g.name: NEGATIVE for g in SPECS["axis_angle"].groups if g.name not in ("R = I", "input not modified")},
         "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "axis_angle not divided by sin theta": ("axis_angle", m.axis_angle_not_divided, {
-        "slide examples": NOT_DIVIDED, "random": NOT_DIVIDED, "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "tiny theta": NOT_DIVIDED}),
+    "axis_angle not divided by sin theta": ("axis_angle", m.axis_angle_not_divided, wrong_on_floats(
+        NOT_DIVIDED, "tiny theta")),
     "axis_angle with only the general formula (acos)": ("axis_angle", m.axis_angle_general_acos_only, {
         "theta = pi about x": ZERO_AXIS, "theta = pi about y": ZERO_AXIS, "theta = pi about z": ZERO_AXIS,
         "theta = pi about other axes": ZERO_AXIS, "tiny theta": ACOS_THETA_OFF, "theta just below pi": ACOS_NORM}),
@@ -384,18 +388,14 @@ MUTANTS = {
         # the slides' R_sa, R_sb, R_sc are symmetric: only random rotations tell R^T from R
         "random": "your top-left block is R^T", "integer input": NOT_INTEGERS}),
     "trans_to_rp returns R^T": ("trans_to_rp", m.trans_to_rp_transposed_R, {"random": "this R is the transpose"}),
-    "trans_to_rp reads p from the bottom row": ("trans_to_rp", m.trans_to_rp_bottom_row, {
-        "slide examples": "this p is the bottom row of T", "random": "this p is the bottom row of T",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "trans_inv with the block R": ("trans_inv", m.trans_inv_block_not_transposed, {
-        "slide examples": "your rotation block is R", "random": "your rotation block is R",
-        "integer input": NOT_INTEGERS}),
-    "trans_inv with -R p": ("trans_inv", m.trans_inv_translation_with_R, {
-        "slide examples": "your translation is -R p", "random": "your translation is -R p",
-        "integer input": NOT_INTEGERS}),
-    "trans_inv with a bottom row of zeros": ("trans_inv", m.trans_inv_bottom_row_zero, {
-        "slide examples": BOTTOM_ROW, "random": BOTTOM_ROW, "T = I": BOTTOM_ROW, "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+    "trans_to_rp reads p from the bottom row": ("trans_to_rp", m.trans_to_rp_bottom_row, wrong_on_floats(
+        "this p is the bottom row of T")),
+    "trans_inv with the block R": ("trans_inv", m.trans_inv_block_not_transposed, wrong_on_floats(
+        "your rotation block is R", lists=False)),
+    "trans_inv with -R p": ("trans_inv", m.trans_inv_translation_with_R, wrong_on_floats(
+        "your translation is -R p", lists=False)),
+    "trans_inv with a bottom row of zeros": ("trans_inv", m.trans_inv_bottom_row_zero, wrong_on_floats(
+        BOTTOM_ROW, "T = I")),
     "to_homogeneous appends 0": ("to_homogeneous", m.to_homogeneous_appends_zero, {
         "slide examples": "your last entry is 0", "2-D points": "your last entry is 0",
         "3-D points": "your last entry is 0", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
@@ -406,46 +406,35 @@ MUTANTS = {
     "from_homogeneous divides an integer array in place": (
         "from_homogeneous", m.from_homogeneous_divides_integers_in_place, {
             "integer input": "only integer inputs fail (the float version passes): with integer inputs the call raises"}),
-    "transform_point applies T^-1": ("transform_point", m.transform_point_inverse, {
-        "slide examples": "T^-1 applied to x", "random": "T^-1 applied to x", "integer input": NOT_INTEGERS}),
-    "transform_point without the rotation": ("transform_point", m.transform_point_no_rotation, {
-        "slide examples": "the rotation is missing", "random": "the rotation is missing",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "transform_point rotates p too": ("transform_point", m.transform_point_rotates_p, {
-        "slide examples": "your result is R (x + p)", "random": "your result is R (x + p)",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "transform_point applies T^-1": ("transform_point", m.transform_point_inverse, wrong_on_floats(
+        "T^-1 applied to x", lists=False)),
+    "transform_point without the rotation": (
+        "transform_point", m.transform_point_no_rotation, wrong_on_floats("the rotation is missing")),
+    "transform_point rotates p too": ("transform_point", m.transform_point_rotates_p, wrong_on_floats(
+        "your result is R (x + p)")),
     # ---------------------------------------------------------------- notebook 5
     "vec_to_se3 reads V as (v, omega)": ("vec_to_se3", m.vec_to_se3_wrong_order, {
         "slide examples": READ_AS_V_OMEGA, "random": READ_AS_V_OMEGA, "omega = 0 (a pure translation)": ORDER,
         "v = 0 (a pure rotation)": ORDER, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "vec_to_se3 with [omega]^T": ("vec_to_se3", m.vec_to_se3_transposed_omega, {
-        "slide examples": "[omega]^T = -[omega]", "random": "[omega]^T = -[omega]",
-        "v = 0 (a pure rotation)": "[omega]^T = -[omega]", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "vec_to_se3 with [omega]^T": ("vec_to_se3", m.vec_to_se3_transposed_omega, wrong_on_floats(
+        "[omega]^T = -[omega]", "v = 0 (a pure rotation)")),
     "vec_to_se3 with the bottom row of a transform": ("vec_to_se3", m.vec_to_se3_bottom_one, {
         "slide examples": "[V] is in se(3), not SE(3)", "random": "[V] is in se(3), not SE(3)",
         "omega = 0 (a pure translation)": "[V] is in se(3), not SE(3)", "v = 0 (a pure rotation)": "[V] is in se(3)",
         "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "se3_to_vec returns (v, omega)": ("se3_to_vec", m.se3_to_vec_wrong_order, {
-        "slide examples": ORDER, "random": ORDER, "omega = 0 (a pure translation)": ORDER,
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "se3_to_vec reads above the diagonal": ("se3_to_vec", m.se3_to_vec_above_diagonal, {
-        "slide examples": "your omega is -omega", "random": "your omega is -omega",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "adjoint with R [p]": ("adjoint", m.adjoint_R_p, {
+    "se3_to_vec returns (v, omega)": ("se3_to_vec", m.se3_to_vec_wrong_order, wrong_on_floats(
+        ORDER, "omega = 0 (a pure translation)")),
+    "se3_to_vec reads above the diagonal": ("se3_to_vec", m.se3_to_vec_above_diagonal, wrong_on_floats(
+        "your omega is -omega")),
+    "adjoint with R [p]": ("adjoint", m.adjoint_R_p, wrong_on_floats(
         # (not "R = I": there R [p] = [p] R, and not p = 0)
-        "slide examples": "your lower-left block is R [p]", "random": "your lower-left block is R [p]",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "adjoint with ([p] R)^T": ("adjoint", m.adjoint_pR_transposed, {
-        "slide examples": "([p] R)^T", "random": "([p] R)^T", "R = I (a pure translation)": "([p] R)^T",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "adjoint of twists written (v, omega)": ("adjoint", m.adjoint_v_omega, {
-        "slide examples": "in the top-right block", "random": "in the top-right block",
-        "R = I (a pure translation)": "in the top-right block", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
-    "adjoint with R^T": ("adjoint", m.adjoint_R_transposed, {
-        "slide examples": "your diagonal blocks are R^T", "random": "your diagonal blocks are R^T",
-        "p = 0 (a pure rotation)": "your diagonal blocks are R^T", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+        "your lower-left block is R [p]")),
+    "adjoint with ([p] R)^T": ("adjoint", m.adjoint_pR_transposed, wrong_on_floats(
+        "([p] R)^T", "R = I (a pure translation)")),
+    "adjoint of twists written (v, omega)": ("adjoint", m.adjoint_v_omega, wrong_on_floats(
+        "in the top-right block", "R = I (a pure translation)")),
+    "adjoint with R^T": ("adjoint", m.adjoint_R_transposed, wrong_on_floats(
+        "your diagonal blocks are R^T", "p = 0 (a pure rotation)")),
     "adjoint of T^-1": ("adjoint", m.adjoint_of_the_inverse, {
         "slide examples": "this is Ad_(T^-1)", "random": "this is Ad_(T^-1)", "p = 0 (a pure rotation)": "Ad_(T^-1)",
         "R = I (a pure translation)": "this is Ad_(T^-1)", "integer input": NOT_INTEGERS,
@@ -454,33 +443,24 @@ MUTANTS = {
         "slide examples": "this is Ad_(T_sb^-1) V_b", "random": "this is Ad_(T_sb^-1) V_b",
         "v_b = 0 (a pure rotation)": "this is Ad_(T_sb^-1) V_b", "R_sb = I (a pure translation)": "Ad_(T_sb^-1) V_b",
         "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
-    "twist_in_space reads V_b as (v, omega)": ("twist_in_space", m.twist_in_space_wrong_order, {
-        "slide examples": "you read V_b as (v, omega)", "random": "you read V_b as (v, omega)",
-        "T_sb = I": "you read V_b as (v, omega)", "v_b = 0 (a pure rotation)": "you read V_b as (v, omega)",
-        "R_sb = I (a pure translation)": "you read V_b as (v, omega)", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
+    "twist_in_space reads V_b as (v, omega)": (
+        "twist_in_space", m.twist_in_space_wrong_order,
+        wrong_on_floats("you read V_b as (v, omega)", "T_sb = I", "v_b = 0 (a pure rotation)",
+                        "R_sb = I (a pure translation)")),
     "twist_in_space without p x omega": ("twist_in_space", m.twist_in_space_no_p, {
-        "slide examples": "is missing", "random": "the term [p] R omega_b = p x (R omega_b) is missing",
-        "v_b = 0 (a pure rotation)": "is missing", "R_sb = I (a pure translation)": "is missing",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+        **wrong_on_floats("is missing", "v_b = 0 (a pure rotation)", "R_sb = I (a pure translation)"),
+        "random": "the term [p] R omega_b = p x (R omega_b) is missing"}),
     # ---------------------------------------------------------------- notebook 6
-    "screw_to_axis with s_hat x q": ("screw_to_axis", m.screw_to_axis_cross_sign, {
-        "slide examples": "the sign of the cross product", "random": "the sign of the cross product",
-        "h = 0 (a pure rotation)": "the sign of the cross product", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS}),
-    "screw_to_axis without the pitch": ("screw_to_axis", m.screw_to_axis_no_pitch, {
-        "slide examples": "the pitch term h s_hat is missing", "random": "the pitch term h s_hat is missing",
-        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
+    "screw_to_axis with s_hat x q": ("screw_to_axis", m.screw_to_axis_cross_sign, wrong_on_floats(
+        "the sign of the cross product", "h = 0 (a pure rotation)")),
+    "screw_to_axis without the pitch": ("screw_to_axis", m.screw_to_axis_no_pitch, wrong_on_floats(
+        "the pitch term h s_hat is missing")),
     "screw_to_axis with the formula at h = inf": ("screw_to_axis", m.screw_to_axis_formula_at_infinity, {
         "h = infinity (a pure translation)": "inf * 0 = nan"}),
-    "exp6 with a wrong sign in G": ("exp6", m.exp6_G_minus_sign, {
-        "slide examples": G_SIGN, "random": G_SIGN, "h = 0 (a pure rotation)": G_SIGN, "theta = pi": G_SIGN,
-        "theta > pi": G_SIGN, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS, "tiny theta": G_SIGN}),
-    "exp6 without G": ("exp6", m.exp6_translation_without_G, {
-        "slide examples": "your translation is v theta", "random": "your translation is v theta",
-        "h = 0 (a pure rotation)": "your translation is v theta", "theta = pi": "your translation is v theta",
-        "theta > pi": "your translation is v theta", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS,
-        "tiny theta": "your translation is v theta"}),
+    "exp6 with a wrong sign in G": ("exp6", m.exp6_G_minus_sign, wrong_on_floats(
+        G_SIGN, "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta")),
+    "exp6 without G": ("exp6", m.exp6_translation_without_G, wrong_on_floats(
+        "your translation is v theta", "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta")),
     "exp6 with G applied to v theta": ("exp6", m.exp6_not_divided, {
         "slide examples": "G(theta) (v theta)", "random": "G(theta) (v theta)", "h = 0 (a pure rotation)": "(v theta)",
         "theta = pi": "G(theta) (v theta)", "theta > pi": "G(theta) (v theta)", "integer input": NOT_INTEGERS,
@@ -488,8 +468,7 @@ MUTANTS = {
     "exp6 with a threshold (NearZero)": ("exp6", m.exp6_threshold, {"tiny theta": DROPPED_ROTATION}),
     "exp6 divides by theta = 0": ("exp6", m.exp6_divides_by_zero, {
         "omega = 0 (a pure translation)": "theta = ||omega|| = 0 and dividing by it is 0/0",
-        "[S] theta = 0": "e^0 = I", "integer input": "this is not about integer inputs",
-        "lists and tuples": "this is not about lists and tuples"}),
+        "[S] theta = 0": "e^0 = I", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS}),
     "log6 by subtraction, no case for R = I": ("log6", m.log6_by_subtraction, {
         "R = I (a pure translation)": LOG6_NAN, "T = I": LOG6_NAN, "integer input": NOT_INTEGERS}),
     "log6 with a threshold (NearZero)": ("log6", m.log6_threshold, {"tiny theta": SNAPPED_TRANSLATION}),
@@ -499,14 +478,12 @@ MUTANTS = {
     "log6 on a log3 snapping with np.isclose": ("log6", m.log6_on_a_snapping_log3, {
         "theta near pi": LOG6_SNAPPED_PI, "theta just below pi": LOG6_SNAPPED_PI}),
     "log6 with v theta = p": ("log6", m.log6_translation_p, {
-        "slide examples": P_ONLY, "random": P_ONLY, "theta = pi about x, y, z": P_ONLY,
-        "theta = pi about other axes": P_ONLY, "theta near pi": P_ONLY, "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "tiny theta": "If a test like theta < eps chose the pure-translation branch",
-        "theta just below pi": P_ONLY}),
-    "log6 returns v, not v theta": ("log6", m.log6_not_times_theta, {
-        "slide examples": "not v theta", "random": "not v theta", "theta = pi about x, y, z": "not v theta",
-        "theta = pi about other axes": "not v theta", "theta near pi": "not v theta", "integer input": NOT_INTEGERS,
-        "lists and tuples": NOT_LISTS, "tiny theta": "not v theta", "theta just below pi": "not v theta"}),
+        **wrong_on_floats(P_ONLY, "theta = pi about x, y, z", "theta = pi about other axes", "theta near pi",
+                          "theta just below pi"),
+        "tiny theta": "If a test like theta < eps chose the pure-translation branch"}),
+    "log6 returns v, not v theta": ("log6", m.log6_not_times_theta, wrong_on_floats(
+        "not v theta", "theta = pi about x, y, z", "theta = pi about other axes", "theta near pi",
+        "tiny theta", "theta just below pi")),
     "log6 with + [omega] / 2": ("log6", m.log6_half_sign, {
         "slide examples": "the sign of the [omega_hat] / 2 term", "random": "the sign of the [omega_hat] / 2 term",
         "theta = pi about x, y, z": "[omega_hat] / 2", "theta = pi about other axes": "[omega_hat] / 2",
