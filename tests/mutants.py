@@ -248,6 +248,15 @@ def axis_angle_allclose_identity(R):
 # ------------------------------------------------------------------ notebook 2: log3
 
 
+def _theta_pi_axis(R):
+    """omega_hat at theta = pi by the slides' three formulas: the first whose 1 + r_kk is not near 0 (1e-6)."""
+    if abs(1 + R[2, 2]) >= 1e-6:
+        return np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / math.sqrt(2 * (1 + R[2, 2]))
+    if abs(1 + R[1, 1]) >= 1e-6:
+        return np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / math.sqrt(2 * (1 + R[1, 1]))
+    return np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / math.sqrt(2 * (1 + R[0, 0]))
+
+
 def log3_textbook_acos(R):
     """The slides' algorithm as most textbooks write it: acos and the three formulas, with tolerances."""
     R = np.asarray(R, dtype=float)
@@ -255,13 +264,7 @@ def log3_textbook_acos(R):
     if abs(c - 1) < 1e-12:
         return np.zeros((3, 3))
     if abs(c + 1) < 1e-9:
-        if abs(1 + R[2, 2]) >= 1e-6:
-            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / math.sqrt(2 * (1 + R[2, 2]))
-        elif abs(1 + R[1, 1]) >= 1e-6:
-            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / math.sqrt(2 * (1 + R[1, 1]))
-        else:
-            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / math.sqrt(2 * (1 + R[0, 0]))
-        return slides.skew(math.pi * w)
+        return slides.skew(math.pi * _theta_pi_axis(R))
     theta = math.acos(max(-1.0, min(1.0, c)))
     return theta / (2 * math.sin(theta)) * (R - R.T)
 
@@ -273,13 +276,7 @@ def log3_modern_robotics(R):
     if acos_input >= 1:
         return np.zeros((3, 3))
     if acos_input <= -1:
-        if abs(1 + R[2, 2]) >= 1e-6:
-            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
-        elif abs(1 + R[1, 1]) >= 1e-6:
-            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
-        else:
-            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
-        return slides.skew(np.pi * w)
+        return slides.skew(np.pi * _theta_pi_axis(R))
     theta = np.arccos(acos_input)
     return theta / 2.0 / np.sin(theta) * (R - R.T)
 
