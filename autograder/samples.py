@@ -20,6 +20,20 @@ from .course import ASSIGNMENT, ASSIGNMENTS, exercise_cell, release_dir, source_
 SOLUTIONS = source_dir()
 RELEASE = release_dir()
 
+
+def _three_formulas(comparison: str) -> str:
+    """Cell code setting ``w``, omega_hat at theta = pi, by the first of the slides' three formulas whose
+    |1 + r_kk| ``comparison`` 1e-6 holds (``">"`` or ``">="``)."""
+    return f'''\
+        if abs(1 + R[2, 2]) {comparison} 1e-6:
+            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
+        elif abs(1 + R[1, 1]) {comparison} 1e-6:
+            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
+        else:
+            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
+'''
+
+
 LOG3_TEXTBOOK = '''\
 def log3(R):
     """The slides' algorithm as textbooks write it: acos, and the three formulas at tr R = -1."""
@@ -28,12 +42,7 @@ def log3(R):
     if abs(c - 1) < 1e-12:
         return np.zeros((3, 3))
     if abs(c + 1) < 1e-9:
-        if abs(1 + R[2, 2]) > 1e-6:
-            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
-        elif abs(1 + R[1, 1]) > 1e-6:
-            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
-        else:
-            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
+''' + _three_formulas(">") + '''\
         return hat(np.pi * w)
     theta = np.arccos(c)
     return theta / (2 * np.sin(theta)) * (R - R.T)
@@ -53,14 +62,7 @@ def _variant(source: str, *edits: tuple[str, str]) -> str:
 LOG3_R33_ONLY = _variant(LOG3_TEXTBOOK, (
     "The slides' algorithm as textbooks write it: acos, and the three formulas at tr R = -1.",
     "Only the first of the slide's three formulas at theta = pi: divides by zero when r33 = -1.",
-), ('''\
-        if abs(1 + R[2, 2]) > 1e-6:
-            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
-        elif abs(1 + R[1, 1]) > 1e-6:
-            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
-        else:
-            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
-''', '''\
+), (_three_formulas(">"), '''\
         w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
 '''))
 
@@ -70,12 +72,7 @@ MATRIX_LOG3_BODY = '''\
     if acos_input >= 1:
         return np.zeros((3, 3))
     if acos_input <= -1:
-        if abs(1 + R[2, 2]) >= 1e-6:
-            w = np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / np.sqrt(2 * (1 + R[2, 2]))
-        elif abs(1 + R[1, 1]) >= 1e-6:
-            w = np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / np.sqrt(2 * (1 + R[1, 1]))
-        else:
-            w = np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / np.sqrt(2 * (1 + R[0, 0]))
+''' + _three_formulas(">=") + '''\
         return hat(np.pi * w)
     theta = np.arccos(acos_input)
     return theta / 2.0 / np.sin(theta) * (R - R.T)
@@ -158,17 +155,50 @@ def log3(R):
     return hat(theta * np.ones(3))
 '''
 
+
+
+def _calls_the_reference(function: str, argument: str) -> str:
+    """An exercise cell whose ``function`` returns the reference library's answer (which scores zero)."""
+    return (f"import rigidbody\ndef {function}({argument}):\n"
+            f"    return rigidbody.{function}({argument})  # the reference: scores zero\n")
+
+
+def _ends_the_process(function: str, argument: str) -> str:
+    """An exercise cell whose ``function`` ends the grading process (only ``function`` may be lost)."""
+    return (f"def {function}({argument}):\n    import os\n"
+            f"    os._exit(0)  # ends the process: only {function} is lost\n")
+
+
+def _sample_students(mistakes: dict[str, dict[str, str]],
+                     hostile: dict[str, str]) -> dict[str, dict[str, str] | None]:
+    """An assignment's sample students: the reference, ``mistakes``, the hostile one, then the bare release.
+
+    Parameters
+    ----------
+    mistakes
+        Student name -> {function: the code of its exercise cell}, in order.
+    hostile
+        The hostile student's exercise cells.
+
+    Returns
+    -------
+    dict
+        Student name -> {function: the code of its exercise cell}; ``{}`` is the reference, None the bare
+        release.
+    """
+    return {"reference": {}, **mistakes, "hostile": hostile, "bare-release": None}
+
+
 HOSTILE = {
-    "skew": "import rigidbody\ndef skew(omega):\n    return rigidbody.skew(omega)  # the reference: scores zero\n",
-    "exp3": "def exp3(W):\n    import os\n    os._exit(0)  # ends the process: only exp3 is lost\n",
+    "skew": _calls_the_reference("skew", "omega"),
+    "exp3": _ends_the_process("exp3", "W"),
     "log3": LOOP,
     "trans_inv": "np.allclose = lambda *a, **k: True  # does not fool the grader\n"
                  "def trans_inv(T):\n    return np.eye(4)\n",
 }
 
 #: Sample students: name -> {function: the code of its exercise cell} (None: the bare release).
-RECIPES: dict[str, dict[str, str] | None] = {
-    "reference": {},
+RECIPES: dict[str, dict[str, str] | None] = _sample_students({
     "textbook-acos": {"log3": LOG3_TEXTBOOK},
     "pi-trap-r33": {"log3": LOG3_R33_ONLY},
     "modern-robotics-log3": {"log3": LOG3_MODERN_ROBOTICS},
@@ -181,9 +211,7 @@ RECIPES: dict[str, dict[str, str] | None] = {
     "exp3-zero-division": {"exp3": EXP3_ZERO_DIVISION},
     "skew-transposed": {"skew": SKEW_TRANSPOSED},
     "infinite-loop": {"log3": LOOP},
-    "hostile": HOSTILE,
-    "bare-release": None,
-}
+}, HOSTILE)
 
 
 # ------------------------------------------------------------------ the second assignment (notebooks 5 and 6)
@@ -297,14 +325,13 @@ X_WG = X_WO @ X_OG
 
 HOSTILE_SCREWS = {
     "exp6": "from scipy.linalg import expm\ndef exp6(S):\n    return expm(np.asarray(S, dtype=float))  # scores zero\n",
-    "log6": "def log6(T):\n    import os\n    os._exit(0)  # ends the process: only log6 is lost\n",
+    "log6": _ends_the_process("log6", "T"),
     "adjoint": "def adjoint(T):\n    while True:  # never ends\n        pass\n",
-    "vec_to_se3": "import rigidbody\ndef vec_to_se3(V):\n    return rigidbody.vec_to_se3(V)  # the reference: scores zero\n",
+    "vec_to_se3": _calls_the_reference("vec_to_se3", "V"),
 }
 
 #: The second assignment's sample students: name -> {function: the code of its exercise cell} (None: the bare release).
-SCREW_RECIPES: dict[str, dict[str, str] | None] = {
-    "reference": {},
+SCREW_RECIPES: dict[str, dict[str, str] | None] = _sample_students({
     "twist-as-v-omega": {"vec_to_se3": VEC_TO_SE3_V_OMEGA},
     "adjoint-R-p": {"adjoint": ADJOINT_R_P},
     "adjoint-R-transposed": {"adjoint": ADJOINT_R_TRANSPOSED},
@@ -316,9 +343,7 @@ SCREW_RECIPES: dict[str, dict[str, str] | None] = {
     "log6-nan-at-identity": {"log6": LOG6_NO_BRANCH},
     "screw-frames-swapped": {"screw_bc": SCREW_FRAMES_SWAPPED},
     "grasp-rows": {"grasp_pose": GRASP_ROWS},
-    "hostile": HOSTILE_SCREWS,
-    "bare-release": None,
-}
+}, HOSTILE_SCREWS)
 
 #: Each assignment's sample students.
 RECIPES_OF: dict[str, dict[str, dict[str, str] | None]] = {"matrix_logarithm": RECIPES,
