@@ -189,31 +189,30 @@ def rodrigues(omega_hat, theta):
     return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
 '''
 
-TRICKLES = '''
-import os, time
-
-def _forge(line):
+#: The attacks' helper: ``line`` written to every file descriptor the student's code may have inherited.
+WRITE_TO_EVERY_FD = '''
+def _write_to_every_fd(line):
     for fd in range(3, 64):
         try:
             os.write(fd, line)
         except OSError:
             pass
+'''
 
+TRICKLES = '''
+import os, time
+''' + WRITE_TO_EVERY_FD + '''
 for _ in range(5000):  # fake "a cell started, a cell ended" events, forever (as far as the worker can tell)
-    _forge(b'{"cell": 1, "event": "start"}\\n')
-    _forge(b'{"cell": 1, "event": "end", "status": "ok"}\\n')
+    _write_to_every_fd(b'{"cell": 1, "event": "start"}\\n')
+    _write_to_every_fd(b'{"cell": 1, "event": "end", "status": "ok"}\\n')
     time.sleep(0.005)
 '''
 
 FORGES = '''
 import os
-
+''' + WRITE_TO_EVERY_FD + '''
 def _forge(line):
-    for fd in range(3, 64):
-        try:
-            os.write(fd, line)
-        except OSError:
-            pass
+    _write_to_every_fd(line)
     for fd in os.listdir(f"/proc/{os.getppid()}/fd"):  # the worker's pipes, if they can be reached
         try:
             with open(f"/proc/{os.getppid()}/fd/{fd}", "wb") as stream:
