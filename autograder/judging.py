@@ -81,6 +81,11 @@ def is_the_mistake(value, wrong, right, tol: float) -> bool:
         return False
 
 
+def citing(mistakes: Iterable[tuple[object, str]], where: str) -> list[tuple[object, str]]:
+    """The ``(wrong value, hint)`` pairs, each hint that names no section of its own ending with ``where``."""
+    return [(wrong, hint if "section" in hint else f"{hint} ({where})") for wrong, hint in mistakes]
+
+
 def within_or_named(value, right, tol: float, mistakes: Callable[[], Iterable[tuple[object, str]]]) -> Verdict:
     """PASS when ``value`` is within ``tol`` of ``right``; else the failure, with the hint that names its mistake.
 

@@ -37,7 +37,8 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import distance, float_array, is_the_mistake, name_the_mistake, within, within_or_named, within_relative
+from ..judging import (citing, distance, float_array, is_the_mistake, name_the_mistake, within, within_or_named,
+                       within_relative)
 from ..model import PASS, Case, Group, Judged, Spec, Verdict
 from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 from .logarithm import PROBE_AXIS, RANDOM_GAP, ROUNDING_PI_AXES, _pi_rotation, _random_rotations
@@ -50,6 +51,8 @@ NOTEBOOK = "06_screw_motions"
 SECTION_SCREW = "Lynch & Park 3.3.2 (the screw interpretation of a twist)"
 SECTION_EXP = "Lynch & Park 3.3.3, Proposition 3.25 (exp: se(3) -> SE(3))"
 SECTION_LOG = "Lynch & Park 3.3.3 (the matrix logarithm of rigid-body motions)"
+#: Where each function of notebook 6 is derived, for the hints that name no section of their own.
+REREAD = {"screw_to_axis": "notebook 6, section 1", "exp6": "notebook 6, section 2", "log6": "notebook 6, section 4"}
 
 #: The phrase of every "a sign of G(theta) is wrong" diagnosis.
 G_SIGN = "G(theta) has a wrong sign"
@@ -123,7 +126,7 @@ def judge_screw_to_axis(case: Case, value, tol: float) -> Verdict:
     S, verdict = float_array(value, (6,))
     if S is None:
         return verdict
-    return within_or_named(S, case.expected, tol, lambda: screw_mistakes(q, s_hat, h, case.expected))
+    return within_or_named(S, case.expected, tol, lambda: citing(screw_mistakes(q, s_hat, h, case.expected), REREAD["screw_to_axis"]))
 
 
 def _screw_case(label: str, q, s_hat, h) -> Case:
@@ -245,7 +248,7 @@ def judge_exp6(case: Case, value, tol: float) -> Verdict:
     T, verdict = transform(value, tol)
     if T is None:
         return verdict
-    return within_or_named(T, case.expected, tol, lambda: exp6_mistakes(S))
+    return within_or_named(T, case.expected, tol, lambda: citing(exp6_mistakes(S), REREAD["exp6"]))
 
 
 def _exp_case(label: str, S) -> Case:
@@ -503,7 +506,8 @@ def judge_log6(case: Case, value, tol: float, reveal: bool = True) -> Verdict:
     if verdict.ok:
         return PASS
     return Verdict(False, verdict.reason, name_the_mistake(S, _se3(w, _true_u(T, W)),
-                                                           log6_mistakes(T, W, case.truth["theta"] < 0.1), tol))
+                                                           citing(log6_mistakes(T, W, case.truth["theta"] < 0.1),
+                                                                  REREAD["log6"]), tol))
 
 
 def _true_u(T, W) -> np.ndarray:
@@ -538,7 +542,7 @@ def judge_log6_exact(case: Case, value, tol: float) -> Verdict:
     if translation.ok:
         return PASS
     hint = name_the_mistake(S, _se3(w, _true_u(case.truth["T"], S[:3, :3])),
-                            log6_mistakes(case.truth["T"], S[:3, :3], case.truth["theta"] < 0.1),
+                            citing(log6_mistakes(case.truth["T"], S[:3, :3], case.truth["theta"] < 0.1), REREAD["log6"]),
                             1e-12 * (1 + float(np.linalg.norm(u))))
     return Verdict(False, translation.reason, hint or (
         f"your v theta is off by more than the group's relative {tol:g}, though your rotation block is accurate: "

@@ -29,7 +29,7 @@ import rigidbody as rb
 from rigidbody import sampling
 from rigidbody.examples import SLIDE
 
-from ..judging import float_array, is_the_mistake, within_or_named
+from ..judging import citing, float_array, is_the_mistake, within_or_named
 from ..model import PASS, Case, Group, Spec, Verdict
 from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
 
@@ -37,6 +37,9 @@ RANDOM = 200
 NOTEBOOK = "05_velocities_and_twists"
 SECTION_TWISTS = "Lynch & Park 3.3.2 'Twists'"
 SECTION_ADJOINT = "Lynch & Park 3.3.2, Definition 3.20 (the adjoint)"
+#: Where each function of notebook 5 is derived, for the hints that name no section of their own.
+REREAD = {"vec_to_se3": "notebook 5, section 4", "se3_to_vec": "notebook 5, section 4",
+          "adjoint": "notebook 5, section 5", "twist_in_space": "notebook 5, section 5"}
 
 #: The phrase every "(v, omega) in the wrong order" diagnosis holds.
 ORDER = "Lynch & Park's twist is V = (omega, v), the angular part first"
@@ -121,7 +124,7 @@ def judge_vec_to_se3(case: Case, value, tol: float) -> Verdict:
     S, verdict = se3_matrix(value)
     if S is None:
         return verdict
-    return within_or_named(S, expected, tol, lambda: vec_to_se3_mistakes(case.args[0]))
+    return within_or_named(S, expected, tol, lambda: citing(vec_to_se3_mistakes(case.args[0]), REREAD["vec_to_se3"]))
 
 
 def _V_case(label: str, V) -> Case:
@@ -184,7 +187,7 @@ def judge_se3_to_vec(case: Case, value, tol: float) -> Verdict:
     V, verdict = float_array(value, (6,))
     if V is None:
         return verdict
-    return within_or_named(V, case.expected, tol, lambda: se3_to_vec_mistakes(case.expected))
+    return within_or_named(V, case.expected, tol, lambda: citing(se3_to_vec_mistakes(case.expected), REREAD["se3_to_vec"]))
 
 
 def _S_case(label: str, V) -> Case:
@@ -259,7 +262,7 @@ def judge_adjoint(case: Case, value, tol: float) -> Verdict:
     Ad, verdict = float_array(value, (6, 6))
     if Ad is None:
         return verdict
-    return within_or_named(Ad, case.expected, tol, lambda: adjoint_mistakes(case.args[0]))
+    return within_or_named(Ad, case.expected, tol, lambda: citing(adjoint_mistakes(case.args[0]), REREAD["adjoint"]))
 
 
 def _Ad_case(label: str, T) -> Case:
@@ -339,7 +342,7 @@ def judge_twist_in_space(case: Case, value, tol: float) -> Verdict:
     V, verdict = float_array(value, (6,))
     if V is None:
         return verdict
-    return within_or_named(V, case.expected, tol, lambda: twist_mistakes(*case.args))
+    return within_or_named(V, case.expected, tol, lambda: citing(twist_mistakes(*case.args), REREAD["twist_in_space"]))
 
 
 def _tw_case(label: str, T_sb, V_b) -> Case:
