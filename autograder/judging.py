@@ -7,6 +7,7 @@ replaced.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Iterable
 
@@ -81,9 +82,21 @@ def is_the_mistake(value, wrong, right, tol: float) -> bool:
         return False
 
 
-def citing(mistakes: Iterable[tuple[object, str]], where: str) -> list[tuple[object, str]]:
-    """The ``(wrong value, hint)`` pairs, each hint that names no section of its own ending with ``where``."""
-    return [(wrong, hint if "section" in hint else f"{hint} ({where})") for wrong, hint in mistakes]
+def citing(where: str) -> Callable[[Callable[..., Verdict]], Callable[..., Verdict]]:
+    """A judge's decorator: a failure's hint that names no section (or exercise) of its own ends with ``where``.
+
+    The hints promise the section to reread; a judge whose diagnoses speak of
+    one function's formula cites, once, where that function is derived.
+    """
+    def decorate(judge: Callable[..., Verdict]) -> Callable[..., Verdict]:
+        @functools.wraps(judge)
+        def judged(case, value, tol: float, *args, **kwargs) -> Verdict:
+            verdict = judge(case, value, tol, *args, **kwargs)
+            if verdict.ok or not verdict.hint or "section" in verdict.hint or "Exercise" in verdict.hint:
+                return verdict
+            return Verdict(False, verdict.reason, f"{verdict.hint} ({where})")
+        return judged
+    return decorate
 
 
 def within_or_named(value, right, tol: float, mistakes: Callable[[], Iterable[tuple[object, str]]]) -> Verdict:

@@ -596,3 +596,15 @@ def test_the_issue_cases_no_longer_name_a_cause_the_student_does_not_have():
 
 def test_the_corpus_is_large_enough():
     assert len(MUTANTS) >= 110
+
+
+@pytest.mark.parametrize("mutant", [name for name, (function, _, _) in MUTANTS.items()
+                                    if SPECS[function].assignment == "velocities_and_screws"
+                                    and SPECS[function].kind == "function"])
+def test_the_second_assignments_diagnoses_name_the_section_to_reread(mutant):
+    """The notebooks promise it: a hint says what the result shows and which section to reread."""
+    function, implementation, _ = MUTANTS[mutant]
+    result = grade(with_mutant(function, implementation), names={function})[function]
+    for group in result.groups:
+        if not group.passed and group.group not in ("integer input", "lists and tuples"):  # those: "as on floats"
+            assert "section" in group.failure.hint or "Exercise" in group.failure.hint, (group.group, group.failure.hint)

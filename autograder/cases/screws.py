@@ -51,8 +51,6 @@ NOTEBOOK = "06_screw_motions"
 SECTION_SCREW = "Lynch & Park 3.3.2 (the screw interpretation of a twist)"
 SECTION_EXP = "Lynch & Park 3.3.3, Proposition 3.25 (exp: se(3) -> SE(3))"
 SECTION_LOG = "Lynch & Park 3.3.3 (the matrix logarithm of rigid-body motions)"
-#: Where each function of notebook 6 is derived, for the hints that name no section of their own.
-REREAD = {"screw_to_axis": "notebook 6, section 1", "exp6": "notebook 6, section 2", "log6": "notebook 6, section 4"}
 
 #: The phrase of every "a sign of G(theta) is wrong" diagnosis.
 G_SIGN = "G(theta) has a wrong sign"
@@ -114,6 +112,7 @@ def screw_mistakes(q, s_hat, h: float, S) -> tuple[tuple[np.ndarray, str], ...]:
     )
 
 
+@citing("notebook 6, section 1")
 def judge_screw_to_axis(case: Case, value, tol: float) -> Verdict:
     q, s_hat, h = (np.asarray(a, dtype=float) for a in case.args)
     h = float(h)
@@ -126,7 +125,7 @@ def judge_screw_to_axis(case: Case, value, tol: float) -> Verdict:
     S, verdict = float_array(value, (6,))
     if S is None:
         return verdict
-    return within_or_named(S, case.expected, tol, lambda: citing(screw_mistakes(q, s_hat, h, case.expected), REREAD["screw_to_axis"]))
+    return within_or_named(S, case.expected, tol, lambda: screw_mistakes(q, s_hat, h, case.expected))
 
 
 def _screw_case(label: str, q, s_hat, h) -> Case:
@@ -241,6 +240,7 @@ def _nan_hint_exp6(S: np.ndarray) -> str:
     return "the result holds NaN or infinity: something divided by zero"
 
 
+@citing("notebook 6, section 2")
 def judge_exp6(case: Case, value, tol: float) -> Verdict:
     S = np.asarray(case.args[0], dtype=float)
     if type(value) is np.ndarray and value.dtype.kind == "f" and value.shape == (4, 4) and not np.isfinite(value).all():
@@ -248,7 +248,7 @@ def judge_exp6(case: Case, value, tol: float) -> Verdict:
     T, verdict = transform(value, tol)
     if T is None:
         return verdict
-    return within_or_named(T, case.expected, tol, lambda: citing(exp6_mistakes(S), REREAD["exp6"]))
+    return within_or_named(T, case.expected, tol, lambda: exp6_mistakes(S))
 
 
 def _exp_case(label: str, S) -> Case:
@@ -471,6 +471,7 @@ def _rotation_hint(case: Case, W: np.ndarray, tol: float, reveal: bool) -> str:
             f"{YOUR_LOG3} returns for R: see whether that log3 passes its check")
 
 
+@citing("notebook 6, section 4")
 def judge_log6(case: Case, value, tol: float, reveal: bool = True) -> Verdict:
     T = case.truth["T"]
     if type(value) is np.ndarray and value.dtype.kind == "f" and value.shape == (4, 4) and not np.isfinite(value).all():
@@ -506,8 +507,7 @@ def judge_log6(case: Case, value, tol: float, reveal: bool = True) -> Verdict:
     if verdict.ok:
         return PASS
     return Verdict(False, verdict.reason, name_the_mistake(S, _se3(w, _true_u(T, W)),
-                                                           citing(log6_mistakes(T, W, case.truth["theta"] < 0.1),
-                                                                  REREAD["log6"]), tol))
+                                                           log6_mistakes(T, W, case.truth["theta"] < 0.1), tol))
 
 
 def _true_u(T, W) -> np.ndarray:
@@ -522,6 +522,7 @@ def _true_u(T, W) -> np.ndarray:
     return (np.eye(3) - W / 2 + (1 - k) * K @ K) @ p
 
 
+@citing("notebook 6, section 4")
 def judge_log6_exact(case: Case, value, tol: float) -> Verdict:
     """Robustness (hidden): omega theta and v theta each to a relative ``tol`` of the exact logarithm."""
     verdict = judge_log6(case, value, 1e-6, reveal=False)
@@ -542,7 +543,7 @@ def judge_log6_exact(case: Case, value, tol: float) -> Verdict:
     if translation.ok:
         return PASS
     hint = name_the_mistake(S, _se3(w, _true_u(case.truth["T"], S[:3, :3])),
-                            citing(log6_mistakes(case.truth["T"], S[:3, :3], case.truth["theta"] < 0.1), REREAD["log6"]),
+                            log6_mistakes(case.truth["T"], S[:3, :3], case.truth["theta"] < 0.1),
                             1e-12 * (1 + float(np.linalg.norm(u))))
     return Verdict(False, translation.reason, hint or (
         f"your v theta is off by more than the group's relative {tol:g}, though your rotation block is accurate: "

@@ -37,9 +37,6 @@ RANDOM = 200
 NOTEBOOK = "05_velocities_and_twists"
 SECTION_TWISTS = "Lynch & Park 3.3.2 'Twists'"
 SECTION_ADJOINT = "Lynch & Park 3.3.2, Definition 3.20 (the adjoint)"
-#: Where each function of notebook 5 is derived, for the hints that name no section of their own.
-REREAD = {"vec_to_se3": "notebook 5, section 4", "se3_to_vec": "notebook 5, section 4",
-          "adjoint": "notebook 5, section 5", "twist_in_space": "notebook 5, section 5"}
 
 #: The phrase every "(v, omega) in the wrong order" diagnosis holds.
 ORDER = "Lynch & Park's twist is V = (omega, v), the angular part first"
@@ -115,6 +112,7 @@ def vec_to_se3_mistakes(V) -> list[tuple[np.ndarray, str]]:
     ]
 
 
+@citing("notebook 5, section 4")
 def judge_vec_to_se3(case: Case, value, tol: float) -> Verdict:
     expected = case.expected
     if type(value) is np.ndarray and value.shape == (4, 4) and value.dtype.kind == "f" and np.any(value[3] != 0) \
@@ -124,7 +122,7 @@ def judge_vec_to_se3(case: Case, value, tol: float) -> Verdict:
     S, verdict = se3_matrix(value)
     if S is None:
         return verdict
-    return within_or_named(S, expected, tol, lambda: citing(vec_to_se3_mistakes(case.args[0]), REREAD["vec_to_se3"]))
+    return within_or_named(S, expected, tol, lambda: vec_to_se3_mistakes(case.args[0]))
 
 
 def _V_case(label: str, V) -> Case:
@@ -180,6 +178,7 @@ def se3_to_vec_mistakes(V) -> list[tuple[np.ndarray, str]]:
     ]
 
 
+@citing("notebook 5, section 4")
 def judge_se3_to_vec(case: Case, value, tol: float) -> Verdict:
     if type(value) is np.ndarray and value.shape == (4, 4):
         return Verdict(False, "the result should have shape (6,), got shape (4, 4)",
@@ -187,7 +186,7 @@ def judge_se3_to_vec(case: Case, value, tol: float) -> Verdict:
     V, verdict = float_array(value, (6,))
     if V is None:
         return verdict
-    return within_or_named(V, case.expected, tol, lambda: citing(se3_to_vec_mistakes(case.expected), REREAD["se3_to_vec"]))
+    return within_or_named(V, case.expected, tol, lambda: se3_to_vec_mistakes(case.expected))
 
 
 def _S_case(label: str, V) -> Case:
@@ -258,11 +257,12 @@ def adjoint_mistakes(T) -> list[tuple[np.ndarray, str]]:
     ]
 
 
+@citing("notebook 5, section 5")
 def judge_adjoint(case: Case, value, tol: float) -> Verdict:
     Ad, verdict = float_array(value, (6, 6))
     if Ad is None:
         return verdict
-    return within_or_named(Ad, case.expected, tol, lambda: citing(adjoint_mistakes(case.args[0]), REREAD["adjoint"]))
+    return within_or_named(Ad, case.expected, tol, lambda: adjoint_mistakes(case.args[0]))
 
 
 def _Ad_case(label: str, T) -> Case:
@@ -338,11 +338,12 @@ def twist_mistakes(T_sb, V_b) -> list[tuple[np.ndarray, str]]:
     ]
 
 
+@citing("notebook 5, section 5")
 def judge_twist_in_space(case: Case, value, tol: float) -> Verdict:
     V, verdict = float_array(value, (6,))
     if V is None:
         return verdict
-    return within_or_named(V, case.expected, tol, lambda: citing(twist_mistakes(*case.args), REREAD["twist_in_space"]))
+    return within_or_named(V, case.expected, tol, lambda: twist_mistakes(*case.args))
 
 
 def _tw_case(label: str, T_sb, V_b) -> Case:
