@@ -110,9 +110,12 @@ def grade_one(submission: Submission, rubric: Rubric, book: CaseBook, isolation:
     specs = specs if specs is not None else specs_of(ASSIGNMENT)
     settings = sandbox_settings(limits, isolation, *sandbox_blocks(rubric.allowed_libraries))
     notebooks = [ipynb.read(path) for path in submission.notebooks]
+    problems = list(submission.problems)
     wrong = other_assignment(submission, next(iter(specs.values())).assignment)
+    if wrong:
+        problems.append(wrong)
     result = grade_submission(submission.student, notebooks, specs, rubric, book.seed, book, book.tagged,
-                              isolation, limits, settings, shipped, [*submission.problems, *filter(None, [wrong])])
+                              isolation, limits, settings, shipped, problems)
     result.fingerprint = fingerprint(rubric.path)
     submitted = parse_time(submission.timestamp) if submission.timestamp else None
     if submitted is not None:

@@ -20,15 +20,12 @@ from pathlib import Path
 import pytest
 
 from autograder.course import ASSIGNMENT, ASSIGNMENTS, ROOT
-from autograder.rubric import load
-from autograder.samples import TRANS_INV_NO_MINUS, write_student
+from autograder.samples import write_student
 from tests.jupyter import VENV, copy_course, python_env
+from tests.test_course_path import GINA, STUDENTS  # the solutions, a mistake, the stubs
 
 README = (ROOT / "README.md").read_text()
-STUDENTS = {"frank": {}, "gina": {"trans_inv": TRANS_INV_NO_MINUS}, "hugo": None}  # solutions, a mistake, the stubs
 ON_TIME, LATE = "2025-03-01 11:00:00.000000 UTC", "2025-03-02 12:00:00.000000 UTC"  # the README's due date: 03-01 12:00
-GINA = 100 - sum(load().weight("trans_inv", g).points
-                 for g in ("slide examples", "random", "integer input", "lists and tuples"))
 
 
 def shell_blocks(section: str) -> list[str]:
@@ -47,13 +44,11 @@ def followed(tmp_path_factory):
     (course / "students.csv").write_text("id\n" + "\n".join(STUDENTS) + "\n")
     env = dict(os.environ, HOME=str(tmp_path_factory.mktemp("home")), **python_env(course))
     env.pop("MPLBACKEND", None)
-    runs = []
     for block in shell_blocks("For instructors"):
         done = subprocess.run(["bash", "-euo", "pipefail", "-c", block], cwd=course, env=env, capture_output=True,
                               text=True, timeout=900)
         assert done.returncode == 0, f"{block}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
-        runs.append((block, done))
-    return course, runs
+    return course
 
 
 def test_the_instructors_section_has_the_three_blocks_it_describes():
@@ -64,7 +59,7 @@ def test_the_instructors_section_has_the_three_blocks_it_describes():
 
 
 def test_nbgraders_path_as_written_grades_exports_and_gives_feedback(followed):
-    course, _ = followed
+    course = followed
     with open(course / "grades.csv") as stream:
         rows = {row["student_id"]: row for row in csv.DictReader(stream)}
     assert {s: float(r["raw_score"]) for s, r in rows.items()} == {"frank": 100, "gina": GINA, "hugo": 0}
@@ -76,7 +71,7 @@ def test_nbgraders_path_as_written_grades_exports_and_gives_feedback(followed):
 
 
 def test_the_isolated_grader_as_written_writes_the_class_and_when_each_submitted(followed):
-    course, _ = followed
+    course = followed
     with open(course / "grading" / "grades.csv") as stream:
         assert {row["student"]: float(row["total"]) for row in csv.DictReader(stream)} == \
             {"frank": 100, "gina": GINA, "hugo": 0}
@@ -87,7 +82,7 @@ def test_the_isolated_grader_as_written_writes_the_class_and_when_each_submitted
 
 
 def test_the_gradescope_bundles_as_written_are_up_to_date(followed):
-    course, _ = followed
+    course = followed
     for assignment in ASSIGNMENTS:
         bundle = course / f"{assignment}.zip"
         check = subprocess.run([str(Path(VENV) / "bin" / "python"), "-m", "autograder", "gradescope", "--check",

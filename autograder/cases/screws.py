@@ -9,9 +9,11 @@ Lynch & Park, Section 3.3.2 (the screw interpretation of a twist) and 3.3.3
   most pi and ``exp6`` of it gives ``T`` back: both signs at ``theta = pi``
   pass, and ``R = I`` must come back as the pure translation ``[[0, p], [0,
   0]]`` (``exp6`` of anything else with ``||omega|| <= pi`` is not ``T``);
-* the two hidden groups ask for full precision only (``theta`` from 1e-3 down
-  to 1e-12, and ``pi - theta`` from 1e-4 down to 1e-12): ``omega theta`` and
-  ``v theta`` each to a relative 1e-10.  No threshold passes the first (a
+* ``log6``'s two hidden groups ask for full precision only (``theta`` from
+  1e-3 down to 1e-12, and ``pi - theta`` from 1e-4 down to 1e-12): ``omega
+  theta`` and ``v theta`` each to a relative 1e-10; ``exp6``'s hidden group
+  asks for ``e^([S] theta)`` to 1e-10 for ``theta`` from 1e-3 down to 1e-9,
+  which no threshold on ``theta`` passes either.  No threshold passes the first (a
   pure translation for a small rotation is off by ``theta ||p|| / 2``), and
   neither does a ``log3`` by ``acos``; near pi, only a ``log3`` that keeps its
   digits there passes the second.
@@ -62,7 +64,8 @@ TINY_THETAS = (1e-3, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12)
 BELOW_PI_GAPS = (1e-4, 1e-6, 1e-8, 1e-10, 1e-12)
 #: pi - theta of the public "theta near pi" group (absolute tolerance): where a tolerance in log3 snaps.
 NEAR_PI_GAPS = (1e-2, 5e-3, 2e-3, 1e-3)
-#: theta of exp6's hidden "tiny theta" group: below these, a threshold's error (about theta) is under 1e-10.
+#: theta of exp6's hidden "tiny theta" group, down to 1e-9: below 1e-10 a threshold's error (about theta) would
+#: be within the group's tolerance, 1e-10.
 EXP_TINY_THETAS = (1e-3, 1e-5, 1e-7, 1e-9)
 #: The translation of the fixed log6 cases: not along any of the fixed axes, of length 3.
 FIXED_P = np.array([1.0, -2.0, 2.0])
