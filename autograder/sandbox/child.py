@@ -154,12 +154,7 @@ def main(cells: list, skip: set, requests_fd: int, replies_fd: int, scratch: str
         _close_figures()
         protocol.write(replies_fd, {"cell": number, "event": "end", "status": status})
     protocol.write(replies_fd, {"ready": True})
-    requests = protocol.Reader(requests_fd)
-    while True:
-        try:
-            request = requests.read()
-        except protocol.ExchangeError:
-            return
+    for request in protocol.requests(requests_fd):
         if request.get("op") == "names":
             names = {name: "function" if callable(namespace[name]) else "value"
                      for name in request["wanted"] if name in namespace}

@@ -17,7 +17,7 @@ import json
 import os
 import select
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 #: Longest line a reader accepts (bytes).  A group of 200 cases of 4x4 results is well under 1 MB.
 MAX_LINE = 16 * 1024 * 1024
@@ -125,3 +125,13 @@ class Reader:
                 if not chunk:
                     raise Ended("the other side closed the pipe")
                 self.buffer += chunk
+
+
+def requests(fd: int) -> Iterator[dict]:
+    """The messages from ``fd`` until the other side stops: it closed its end, or broke the protocol."""
+    reader = Reader(fd)
+    while True:
+        try:
+            yield reader.read()
+        except ExchangeError:
+            return

@@ -381,15 +381,10 @@ def main() -> None:
     replies = os.dup(1)
     os.dup2(os.open(os.devnull, os.O_WRONLY), 1)  # nothing may print onto the protocol
     worker = Worker()
-    requests = protocol.Reader(0)
     protocol.write(replies, {"hello": True})
     handlers = {"load": worker.load, "names": worker.names, "call": worker.call}
     try:
-        while True:
-            try:
-                request = requests.read()
-            except protocol.ExchangeError:
-                break
+        for request in protocol.requests(0):
             if request.get("op") == "quit":
                 break
             try:
