@@ -88,6 +88,12 @@ class Failure:
     raises: str = ""
 
 
+def summed(parts: str, points: str) -> property:
+    """A read-only property: the sum of the attribute ``points`` over the items of the attribute ``parts``."""
+    return property(lambda self: sum(getattr(part, points) for part in getattr(self, parts)),
+                    doc=f"The sum of ``{points}`` over ``{parts}``.")
+
+
 @dataclass(frozen=True)
 class GroupResult:
     """How one group went: all its cases passed (full points) or not (zero)."""
@@ -126,13 +132,8 @@ class FunctionResult:
     note: str = ""
     extra: dict = field(default_factory=dict, compare=False)
 
-    @property
-    def score(self) -> float:
-        return sum(g.points for g in self.groups)
-
-    @property
-    def max_score(self) -> float:
-        return sum(g.max_points for g in self.groups)
+    score = summed("groups", "points")
+    max_score = summed("groups", "max_points")
 
 
 def same_plain(a, b) -> bool:

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import feedback
-from .engine import FunctionResult
+from .engine import FunctionResult, summed
 
 #: Gradescope's visibility of a test: hidden groups show once grades are published.
 VISIBLE, AFTER_PUBLISHED = "visible", "after_published"
@@ -44,13 +44,8 @@ class SubmissionResult:
     submitted_at: str = ""
     late_seconds: float = 0.0
 
-    @property
-    def score(self) -> float:
-        return sum(f.score for f in self.functions)
-
-    @property
-    def max_score(self) -> float:
-        return sum(f.max_score for f in self.functions)
+    score = summed("functions", "score")
+    max_score = summed("functions", "max_score")
 
 
 def write_beside(target: Path, text: str, mode: int | None = None) -> Path:
