@@ -16,6 +16,7 @@ from __future__ import annotations
 import zlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -106,7 +107,7 @@ class Group:
         What to look at when the group fails, tied to the slide: the
         fallback when neither the group's ``diagnose`` nor the judge names
         the mistake, so it states what the group asks, never a cause.
-    kind : str
+    kind : {"slide", "random", "edge", "robustness"}
         ``"slide"`` (the lecture's numbers), ``"random"``, ``"edge"`` (edge
         cases from the slides) or ``"robustness"`` (beyond the slides).
     hidden : bool
@@ -121,7 +122,7 @@ class Group:
     make: Callable[[np.random.Generator], Sequence[Case]]
     judge: Judge
     hint: str
-    kind: str = "edge"
+    kind: Literal["slide", "random", "edge", "robustness"] = "edge"
     hidden: bool = False
     checks_mutation: bool = False
     diagnose: Diagnose | None = None
@@ -142,7 +143,7 @@ class Spec:
     notebook : str
         The notebook (file stem) whose stub it is.
     groups : tuple of Group
-    kind : str
+    kind : {"function", "values"}
         ``"function"``: each case calls ``name(*case.args)``.  ``"values"``:
         each case reads the variable ``case.args[0]`` of the notebook.
     """
@@ -152,7 +153,7 @@ class Spec:
     slide: str
     notebook: str
     groups: tuple[Group, ...]
-    kind: str = "function"
+    kind: Literal["function", "values"] = "function"
 
     @property
     def assignment(self) -> str:
