@@ -22,6 +22,8 @@ when ``R = I``): there it costs nothing, on every seed.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from functools import partial
 
 import numpy as np
 
@@ -96,6 +98,36 @@ SLIDE_TWISTS = (
 )
 
 
+def _V_case(label: str, V) -> Case:
+    """vec_to_se3's case of the twist ``V``: V in, [V] out."""
+    V = _arr(V)
+    return Case(label, (V,), rb.vec_to_se3(V))
+
+
+def _S_case(label: str, V) -> Case:
+    """se3_to_vec's case of the twist ``V``: [V] in, V out."""
+    V = _arr(V)
+    return Case(label, (rb.vec_to_se3(V),), V)
+
+
+def _slide_twist_cases(case_of: Callable[[str, np.ndarray], Case], bracketed: bool) -> list[Case]:
+    """A case of each of :data:`SLIDE_TWISTS`, labelled by V (by [V] when ``bracketed``)."""
+    return [case_of(label_S if bracketed else label_V, V) for label_V, label_S, V in SLIDE_TWISTS]
+
+
+def _random_twist_cases(case_of: Callable[[str, np.ndarray], Case], label: str, rng: np.random.Generator,
+                        n: int = RANDOM) -> list[Case]:
+    """A case of each of ``n`` random twists, labelled ``label`` with its number."""
+    return [case_of(f"{label} {k + 1}", V) for k, V in enumerate(_random_twists(rng, n))]
+
+
+#: The two functions' cases are the same twists, one way and the other.
+_vec_slide = partial(_slide_twist_cases, _V_case, bracketed=False)
+_se3_slide = partial(_slide_twist_cases, _S_case, bracketed=True)
+_vec_random = partial(_random_twist_cases, _V_case, "random twist")
+_se3_random = partial(_random_twist_cases, _S_case, "[V] of random twist")
+
+
 # =========================================================================== vec_to_se3
 
 
@@ -123,19 +155,6 @@ def judge_vec_to_se3(case: Case, value, tol: float) -> Verdict:
     if S is None:
         return verdict
     return within_or_named(S, expected, tol, lambda: vec_to_se3_mistakes(case.args[0]))
-
-
-def _V_case(label: str, V) -> Case:
-    V = _arr(V)
-    return Case(label, (V,), rb.vec_to_se3(V))
-
-
-def _vec_slide() -> list[Case]:
-    return [_V_case(label, V) for label, _, V in SLIDE_TWISTS]
-
-
-def _vec_random(rng, n=RANDOM) -> list[Case]:
-    return [_V_case(f"random twist {k + 1}", V) for k, V in enumerate(_random_twists(rng, n))]
 
 
 VEC_HINT = (SECTION_TWISTS + ": [V] = [[ [omega], v ], [0, 0]] for V = (omega, v): [omega] (notebook 1's skew) "
@@ -187,19 +206,6 @@ def judge_se3_to_vec(case: Case, value, tol: float) -> Verdict:
     if V is None:
         return verdict
     return within_or_named(V, case.expected, tol, lambda: se3_to_vec_mistakes(case.expected))
-
-
-def _S_case(label: str, V) -> Case:
-    V = _arr(V)
-    return Case(label, (rb.vec_to_se3(V),), V)
-
-
-def _se3_slide() -> list[Case]:
-    return [_S_case(label, V) for _, label, V in SLIDE_TWISTS]
-
-
-def _se3_random(rng, n=RANDOM) -> list[Case]:
-    return [_S_case(f"[V] of random twist {k + 1}", V) for k, V in enumerate(_random_twists(rng, n))]
 
 
 SE3_HINT = (SECTION_TWISTS + ": the inverse of vec_to_se3: omega = (S_32, S_13, S_21) from the top-left block, "
