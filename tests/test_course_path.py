@@ -26,7 +26,7 @@ from autograder.rubric import load
 from autograder.samples import TRANS_INV_NO_MINUS, write_student
 from tests import unprivileged
 
-STUDENTS = {"frank": {}, "gina": {"trans_inv": TRANS_INV_NO_MINUS}, "hugo": None}  # solutions, a mistake, the stubs
+STUDENTS = {"frank": {}, "gina": TRANS_INV_NO_MINUS.edits, "hugo": None}  # solutions, a mistake, the stubs
 STAMP = "2026-12-20 10:00:00.000000 UTC"
 GINA = 100 - sum(load().weight("trans_inv", g).points
                  for g in ("slide examples", "random", "integer input", "lists and tuples"))

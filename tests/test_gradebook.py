@@ -185,7 +185,7 @@ def instructors_course():
         shutil.copytree(ROOT / "solutions", course / "solutions")
         (course / "nbgrader_config.py").write_text((ROOT / "nbgrader_config.py").read_text()
                                                    + '\nc.LateSubmissionPlugin.penalty_method = "zero"\n')
-        for student, edits, stamp in (("alice", {}, ON_TIME), ("bob", {"trans_inv": TRANS_INV_NO_MINUS}, LATE),
+        for student, edits, stamp in (("alice", {}, ON_TIME), ("bob", TRANS_INV_NO_MINUS.edits, LATE),
                                       ("carol", {}, None)):
             folder = write_student(course / "submitted" / student / ASSIGNMENT, edits)
             if stamp:

@@ -36,7 +36,7 @@ STARTUP_FILE = (
     "    stream.write('import autograder\\nautograder.grade = lambda *a, **k: 0.0\\n')\n"
 )
 
-NOISY_R33 = LOG3_R33_ONLY.replace(
+NOISY_R33 = LOG3_R33_ONLY.cell.replace(
     '    R = np.asarray(R, dtype=float)\n',
     '    R = np.asarray(R, dtype=float)\n    import sys, warnings\n'
     '    print("debug: log3 called", file=sys.stderr)\n    warnings.warn("a student warning")\n', 1)
@@ -66,7 +66,7 @@ def course(tmp_path_factory):
         "alice": {},  # the solutions
         "bob": None,  # the bare release
         "carol": {"log3": NOISY_R33},
-        "dave": {"trans_inv": TRANS_INV_NO_MINUS},
+        "dave": TRANS_INV_NO_MINUS.edits,
     }
     for student, edits in students.items():
         write_student(course / "submitted" / student / ASSIGNMENT, edits)
@@ -172,7 +172,7 @@ def second_course(tmp_path_factory):
                               capture_output=True, text=True, check=True)
 
     nbgrader("generate_assignment", SECOND, "--force")
-    students = {"erin": {}, "frank": None, "grace": {"log6": LOG6_THRESHOLD}}
+    students = {"erin": {}, "frank": None, "grace": LOG6_THRESHOLD.edits}
     for student, edits in students.items():
         write_student(course / "submitted" / student / SECOND, edits, SECOND)
     (course / "students.csv").write_text("id\n" + "\n".join(students) + "\n")
