@@ -6,10 +6,15 @@ so that :func:`cell_source` can write it into a notebook for the isolated
 grader exactly as it runs in-process.  ``tests/test_mutants.py`` says which
 groups each must fail and with which diagnosis; ``tests/test_seeds.py``
 grades them under many seeds.
+
+Where a sample student of ``autograder/samples.py`` makes the same mistake,
+the mutant is that sample's exercise cell (:func:`from_sample`): the sample
+keeps the one copy of its code.
 """
 
 from __future__ import annotations
 
+import ast
 import inspect
 import math
 import textwrap
@@ -17,13 +22,33 @@ from pathlib import Path
 
 import numpy as np
 
+from autograder import samples
 from tests.implementations import slides
+
+#: The notebooks' own names for some of the careful student's functions (their ``hat`` is ``skew``).
+NOTEBOOK_NAMES = {"hat": "skew", "vee": "unskew", "so3_exp": "exp3", "transform": "rp_to_trans",
+                  "inverse": "trans_inv", "twist_matrix": "vec_to_se3"}
+
+
+def from_sample(mistake: samples.Mistake, name: str):
+    """The function of a sample student's exercise cell, as the mutant ``name``.
+
+    The cell runs on the careful student's functions, under the names the
+    notebooks give them; :func:`cell_source` writes it back as it is.
+    """
+    namespace = {**vars(slides), **{mine: getattr(slides, theirs) for mine, theirs in NOTEBOOK_NAMES.items()}}
+    exec(compile(mistake.cell, f"<the cell of sample {mistake.student}>", "exec"), namespace)  # noqa: S102
+    function = namespace[mistake.function]
+    function.sample = mistake
+    function.__name__ = function.__qualname__ = name
+    function.__module__ = __name__
+    return function
+
 
 # ------------------------------------------------------------------ notebook 1
 
 
-def skew_transposed(omega):
-    return slides.skew(omega).T
+skew_transposed = from_sample(samples.SKEW_TRANSPOSED, "skew_transposed")
 
 
 def skew_keeps_integers(omega):
@@ -76,10 +101,7 @@ def exp3_unnormalised(W):
     return np.eye(3) + math.sin(theta) * K + (1 - math.cos(theta)) * K @ K
 
 
-def exp3_divides_by_zero(W):
-    w = slides.unskew(W)
-    theta = np.linalg.norm(w)
-    return slides.rodrigues(w / theta, theta)
+exp3_divides_by_zero = from_sample(samples.EXP3_ZERO_DIVISION, "exp3_divides_by_zero")
 
 
 def exp3_zero_matrix_at_zero(W):
@@ -248,37 +270,8 @@ def axis_angle_allclose_identity(R):
 # ------------------------------------------------------------------ notebook 2: log3
 
 
-def _theta_pi_axis(R):
-    """omega_hat at theta = pi by the slides' three formulas: the first whose 1 + r_kk is not near 0 (1e-6)."""
-    if abs(1 + R[2, 2]) >= 1e-6:
-        return np.array([R[0, 2], R[1, 2], 1 + R[2, 2]]) / math.sqrt(2 * (1 + R[2, 2]))
-    if abs(1 + R[1, 1]) >= 1e-6:
-        return np.array([R[0, 1], 1 + R[1, 1], R[2, 1]]) / math.sqrt(2 * (1 + R[1, 1]))
-    return np.array([1 + R[0, 0], R[1, 0], R[2, 0]]) / math.sqrt(2 * (1 + R[0, 0]))
-
-
-def log3_textbook_acos(R):
-    """The slides' algorithm as most textbooks write it: acos and the three formulas, with tolerances."""
-    R = np.asarray(R, dtype=float)
-    c = (np.trace(R) - 1) / 2
-    if abs(c - 1) < 1e-12:
-        return np.zeros((3, 3))
-    if abs(c + 1) < 1e-9:
-        return slides.skew(math.pi * _theta_pi_axis(R))
-    theta = math.acos(max(-1.0, min(1.0, c)))
-    return theta / (2 * math.sin(theta)) * (R - R.T)
-
-
-def log3_modern_robotics(R):
-    """Modern Robotics' MatrixLog3 algorithm: exact tests (tr R - 1)/2 >= 1 and <= -1, NearZero (1e-6) in the formulas."""
-    R = np.asarray(R, dtype=float)
-    acos_input = (np.trace(R) - 1) / 2.0
-    if acos_input >= 1:
-        return np.zeros((3, 3))
-    if acos_input <= -1:
-        return slides.skew(np.pi * _theta_pi_axis(R))
-    theta = np.arccos(acos_input)
-    return theta / 2.0 / np.sin(theta) * (R - R.T)
+log3_textbook_acos = from_sample(samples.LOG3_TEXTBOOK, "log3_textbook_acos")
+log3_modern_robotics = from_sample(samples.LOG3_MODERN_ROBOTICS, "log3_modern_robotics")
 
 
 def log3_exact_trace(R):
@@ -330,14 +323,7 @@ def log3_r33_formula_only(R):
     return slides.skew(omega_hat * theta)
 
 
-def log3_isclose_snaps(R):
-    """atan2 and the symmetric part, but theta = pi when np.isclose(tr R, -1): snaps theta within 3e-3 of pi."""
-    R = np.asarray(R, dtype=float)
-    if np.isclose(np.trace(R), -1):
-        B = 0.5 * (R + np.eye(3))
-        k = int(np.argmax(np.diag(B)))
-        return slides.skew(B[:, k] / np.linalg.norm(B[:, k]) * np.pi)
-    return slides.log3(R)
+log3_isclose_snaps = from_sample(samples.LOG3_ISCLOSE, "log3_isclose_snaps")
 
 
 def log3_trace_tolerance_1e6(R):
@@ -431,14 +417,8 @@ def trans_to_rp_bottom_row(T):
     return T[:3, :3], T[3, :3]
 
 
-def trans_inv_R_not_RT(T):
-    R, p = slides.trans_to_rp(T)
-    return slides.rp_to_trans(R, -R @ p)
-
-
-def trans_inv_no_minus(T):
-    R, p = slides.trans_to_rp(T)
-    return slides.rp_to_trans(R.T, R.T @ p)
+trans_inv_R_not_RT = from_sample(samples.TRANS_INV_R, "trans_inv_R_not_RT")
+trans_inv_no_minus = from_sample(samples.TRANS_INV_NO_MINUS, "trans_inv_no_minus")
 
 
 def trans_inv_unrotated(T):
@@ -488,11 +468,7 @@ def to_homogeneous_appends_zero(x):
     return np.append(np.asarray(x, dtype=float), 0.0)
 
 
-def from_homogeneous_no_division(xh):
-    xh = np.asarray(xh, dtype=float)
-    if xh[-1] == 0:
-        raise ValueError("w = 0")
-    return xh[:-1]
+from_homogeneous_no_division = from_sample(samples.FROM_H_NO_DIVISION, "from_homogeneous_no_division")
 
 
 def from_homogeneous_abs_w(xh):
@@ -577,8 +553,7 @@ def transform_point_rotates_p(T, x):
 # ------------------------------------------------------------------ notebook 4
 
 
-def displace_fixed_swapped(T_sb, T):
-    return slides.displace_body(T_sb, T)
+displace_fixed_swapped = from_sample(samples.DISPLACE_SWAPPED, "displace_fixed_swapped")
 
 
 def displace_body_swapped(T_sb, T):
@@ -642,10 +617,7 @@ def worked_numbers_minus_p():
 # ------------------------------------------------------------------ notebook 5: twists and the adjoint
 
 
-def vec_to_se3_wrong_order(V):
-    """V read as (v, omega): [omega] from V[3:], V[:3] in the last column."""
-    V = np.asarray(V, dtype=float)
-    return slides.vec_to_se3(np.concatenate([V[3:], V[:3]]))
+vec_to_se3_wrong_order = from_sample(samples.VEC_TO_SE3_V_OMEGA, "vec_to_se3_wrong_order")
 
 
 def vec_to_se3_transposed_omega(V):
@@ -672,12 +644,7 @@ def se3_to_vec_above_diagonal(S):
     return np.array([S[1, 2], S[2, 0], S[0, 1], S[0, 3], S[1, 3], S[2, 3]])
 
 
-def adjoint_R_p(T):
-    """R [p] where [p] R belongs."""
-    R, p = slides.trans_to_rp(T)
-    Ad = slides.adjoint(T)
-    Ad[3:, :3] = R @ slides.skew(p)
-    return Ad
+adjoint_R_p = from_sample(samples.ADJOINT_R_P, "adjoint_R_p")
 
 
 def adjoint_pR_transposed(T):
@@ -696,21 +663,14 @@ def adjoint_v_omega(T):
     return Ad
 
 
-def adjoint_R_transposed(T):
-    """R^T on the diagonal (and in [p] R^T)."""
-    R, p = slides.trans_to_rp(T)
-    Ad = np.zeros((6, 6))
-    Ad[:3, :3], Ad[3:, 3:], Ad[3:, :3] = R.T, R.T, slides.skew(p) @ R.T
-    return Ad
+adjoint_R_transposed = from_sample(samples.ADJOINT_R_TRANSPOSED, "adjoint_R_transposed")
 
 
 def adjoint_of_the_inverse(T):
     return slides.adjoint(slides.trans_inv(T))
 
 
-def twist_in_space_inverse(T_sb, V_b):
-    """Ad_(T_sb^-1) V_b: the change of frame the other way."""
-    return slides.adjoint(slides.trans_inv(T_sb)) @ np.asarray(V_b, dtype=float)
+twist_in_space_inverse = from_sample(samples.TWIST_IN_SPACE_INVERSE, "twist_in_space_inverse")
 
 
 def twist_in_space_wrong_order(T_sb, V_b):
@@ -729,12 +689,7 @@ def twist_in_space_no_p(T_sb, V_b):
 # ------------------------------------------------------------------ notebook 6: screws, exp6, log6
 
 
-def screw_to_axis_cross_sign(q, s_hat, h):
-    """s_hat x q where -s_hat x q belongs."""
-    q, s_hat = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float)
-    if h == math.inf:
-        return np.concatenate([np.zeros(3), s_hat])
-    return np.concatenate([s_hat, np.cross(s_hat, q) + h * s_hat])
+screw_to_axis_cross_sign = from_sample(samples.SCREW_CROSS_SIGN, "screw_to_axis_cross_sign")
 
 
 def screw_to_axis_no_pitch(q, s_hat, h):
@@ -762,9 +717,7 @@ def _exp6_with(S, G_of):
     return slides.rp_to_trans(slides.exp3(W), G_of(K, theta, v))
 
 
-def exp6_G_minus_sign(S):
-    """G(theta) = I theta - (1 - cos theta) [omega_hat] + (theta - sin theta) [omega_hat]^2: a wrong sign."""
-    return _exp6_with(S, lambda K, t, v: (np.eye(3) * t - (1 - math.cos(t)) * K + (t - math.sin(t)) * K @ K) @ v)
+exp6_G_minus_sign = from_sample(samples.EXP6_G_SIGN, "exp6_G_minus_sign")
 
 
 def exp6_translation_without_G(S):
@@ -824,15 +777,10 @@ def log6_by_subtraction_exact_branch(T):
     return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), identity=lambda t: t == 0.0)
 
 
-def log6_threshold(T):
-    """A pure translation below theta = 1e-6 (Modern Robotics' NearZero): snaps small rotations."""
-    return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), identity=lambda t: t < 1e-6)
+log6_threshold = from_sample(samples.LOG6_THRESHOLD, "log6_threshold")
 
 
-def log6_modern_robotics(T):
-    """Modern Robotics' MatrixLog6 on its MatrixLog3 (exact trace tests, acos)."""
-    return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), log3=log3_modern_robotics,
-                      identity=lambda t: t == 0.0)
+log6_modern_robotics = from_sample(samples.LOG6_MODERN_ROBOTICS, "log6_modern_robotics")
 
 
 def log6_on_a_snapping_log3(T):
@@ -949,8 +897,8 @@ def cell_source(function: str, implementation) -> str:
         f"{body}\n    return {{k: v for k, v in locals().items() if not k.startswith('__')}}\n\n\n"
         "slides = _types.SimpleNamespace(**_slides_namespace())\n"
     )
-    helpers = "".join(inspect.getsource(h) + "\n\n" for h in _helpers_of(implementation))
-    code = prelude + "\n\n" + helpers + inspect.getsource(implementation)
+    helpers = "".join(_source_of(h) + "\n\n" for h in _helpers_of(implementation))
+    code = prelude + "\n\n" + helpers + _source_of(implementation)
     from autograder.cases import SPECS
 
     if SPECS[function].kind == "values":
@@ -958,6 +906,26 @@ def cell_source(function: str, implementation) -> str:
         return code + "\n\n_values = " + implementation.__name__ + "()\n" + "\n".join(
             f"{name} = _values[{name!r}]" for name in names) + "\n"
     return code + f"\n\n{function} = {implementation.__name__}\n"
+
+
+def _source_of(implementation) -> str:
+    """The code that defines ``implementation`` under its name: its source, or its sample's cell in a closure.
+
+    A sample's cell calls the notebook's functions by name; the closure binds
+    each of them to the careful student's, so that the cell changes none of
+    the notebook's names but the mutant's own.
+    """
+    sample = getattr(implementation, "sample", None)
+    if sample is None:
+        return inspect.getsource(implementation)
+    tree = ast.parse(sample.cell)
+    own = {node.name for node in tree.body if isinstance(node, ast.FunctionDef)}
+    used = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)} - own
+    binds = "".join(f"    {name} = slides.{NOTEBOOK_NAMES.get(name, name)}\n" for name in sorted(used)
+                    if callable(getattr(slides, NOTEBOOK_NAMES.get(name, name), None)))
+    name = implementation.__name__
+    return (f"def _{name}():\n{binds}" + textwrap.indent(sample.cell, "    ")
+            + f"    return {sample.function}\n\n\n{name} = _{name}()\n")
 
 
 def _helpers_of(implementation) -> list:
