@@ -594,8 +594,9 @@ def test_the_issue_cases_no_longer_name_a_cause_the_student_does_not_have():
     assert hints["worked numbers in degrees"]["T_sb_fixed"] != SPECS["worked_numbers"].group("T_sb_fixed").hint
 
 
-def test_the_corpus_is_large_enough():
-    assert len(MUTANTS) >= 110
+def test_every_graded_function_has_a_mutant_and_every_mutant_a_graded_function():
+    """A function added to the cases without a classic mistake of its own would be graded on trust."""
+    assert {function for function, _, _ in MUTANTS.values()} == set(SPECS)
 
 
 @pytest.mark.parametrize("mutant", [name for name, (function, _, _) in MUTANTS.items()
