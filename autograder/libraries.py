@@ -101,20 +101,29 @@ class Watched:
         return not self.names or function in self.names
 
 
-def _module_path(module: str) -> str | None:
-    """The file (a module) or folder (a package) of ``module``, found without importing it."""
+def _module_paths(module: str) -> tuple[str, ...]:
+    """The file (a module) or folder (a package) of ``module``, found without importing it.
+
+    Both forms of it: as the import system reaches it (which is what the code
+    objects of the module's functions name) and with its links resolved, so
+    that a virtual environment reached through a link is recognised as well.
+    """
     top, _, rest = module.partition(".")
     try:
         spec = importlib.util.find_spec(top)
     except (ImportError, ValueError):
-        return None
+        return ()
     if spec is None or not spec.submodule_search_locations:
-        return spec.origin if spec is not None and not rest else None
-    root = os.path.realpath(list(spec.submodule_search_locations)[0])
-    path = os.path.join(root, *rest.split(".")) if rest else root
-    if os.path.isdir(path):
-        return path + os.sep
-    return path + ".py" if os.path.isfile(path + ".py") else None
+        return (spec.origin,) if spec is not None and spec.origin and not rest else ()
+    found = []
+    for root in dict.fromkeys((list(spec.submodule_search_locations)[0],
+                               os.path.realpath(list(spec.submodule_search_locations)[0]))):
+        path = os.path.join(root, *rest.split(".")) if rest else root
+        if os.path.isdir(path):
+            found.append(path + os.sep)
+        elif os.path.isfile(path + ".py"):
+            found.append(path + ".py")
+    return tuple(found)
 
 
 def watched(allowed: Iterable[str] = ()) -> tuple[Watched, ...]:
@@ -123,8 +132,7 @@ def watched(allowed: Iterable[str] = ()) -> tuple[Watched, ...]:
     for library in blocked(allowed):
         modules = library.defined_in if library.functions else (library.module,)
         for module in modules:
-            path = _module_path(module)
-            if path is not None:
-                exclude = _REFERENCE_HELPERS if library.name == "rigidbody" else ()
-                found.append(Watched(path, frozenset(library.functions), library.label, exclude))
+            exclude = _REFERENCE_HELPERS if library.name == "rigidbody" else ()
+            found.extend(Watched(path, frozenset(library.functions), library.label, exclude)
+                         for path in _module_paths(module))
     return tuple(found)

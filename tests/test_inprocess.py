@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import os
+import subprocess
 import sys
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -90,3 +92,28 @@ def test_values_are_read_from_a_namespace():
     case = group.make(None)[0]
     assert InProcessRunner({"T_bc": np.eye(4)}).run(spec, group, [case])[0].value.shape == (4, 4)
     assert InProcessRunner({}).run(spec, group, [case])[0].status == "missing"
+
+
+WATCH_A_LIBRARY = """
+import sys
+sys.path.insert(0, sys.argv[1])
+import transforms3d
+from autograder import libraries
+from autograder.inprocess import library_watch
+
+with library_watch(libraries.watched()) as used:
+    transforms3d.quat2mat([1.0, 0.0, 0.0, 0.0])
+print(used)
+"""
+
+
+def test_a_library_reached_through_a_link_is_still_watched(tmp_path):
+    """A virtual environment behind a symbolic link: its code is named by the link, and still recognised."""
+    package = tmp_path / "real" / "site-packages" / "transforms3d"
+    package.mkdir(parents=True)
+    (package / "__init__.py").write_text("def quat2mat(q):\n    return q\n")
+    (tmp_path / "link").symlink_to(tmp_path / "real")
+    for site in (tmp_path / "real" / "site-packages", tmp_path / "link" / "site-packages"):
+        ran = subprocess.run([sys.executable, "-c", WATCH_A_LIBRARY, str(site)], capture_output=True, text=True,
+                             cwd=Path(__file__).parents[1], check=True)
+        assert ran.stdout.strip() == "['transforms3d']", (site, ran.stdout, ran.stderr)
