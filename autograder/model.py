@@ -108,7 +108,7 @@ class Group:
         fallback when neither the group's ``diagnose`` nor the judge names
         the mistake, so it states what the group asks, never a cause.
     kind : {"slide", "random", "edge", "robustness"}
-        ``"slide"`` (the lecture's numbers), ``"random"``, ``"edge"`` (edge
+        ``"slide"`` (the worked numbers: the slides', or the book's), ``"random"``, ``"edge"`` (edge
         cases from the slides) or ``"robustness"`` (beyond the slides).
     hidden : bool
         Not run by the students' ``check``; graded only.

@@ -26,6 +26,7 @@ import numpy as np
 
 from autograder import samples
 from autograder.cases import SPECS
+from autograder.cases._common import SLIDE_EXAMPLES, WORKED_EXAMPLES
 from tests.implementations import slides
 
 #: The notebooks' own names for some of the careful student's functions (their ``hat`` is ``skew``).
@@ -108,25 +109,28 @@ RIGHT_STEP = "and that step is right: what is wrong is"
 
 
 
-def wrong_on_floats(phrase: str, *groups: str, integers: bool = True, lists: bool = True) -> dict[str, str]:
+def wrong_on_floats(phrase: str, *groups: str, integers: bool = True, lists: bool = True,
+                    examples: str = SLIDE_EXAMPLES) -> dict[str, str]:
     """The expected failures of a mistake that every float input shows.
 
     Parameters
     ----------
     phrase
-        What the hint must say on the slide examples, the random cases and ``groups``.
+        What the hint must say on the ``examples`` group, the random cases and ``groups``.
     *groups
         The spec's edge groups that catch the mistake too.
     integers, lists
         Whether the integer and the list-and-tuple groups fail as well; they are told that the mistake
         is not about their inputs (the float version fails too).
+    examples
+        The name of the function's first group (the second assignment's are its worked examples).
 
     Returns
     -------
     dict
         group that must fail -> a phrase its hint must hold.
     """
-    expected = dict.fromkeys(("slide examples", "random", *groups), phrase)
+    expected = dict.fromkeys((examples, "random", *groups), phrase)
     if integers:
         expected["integer input"] = NOT_INTEGERS
     if lists:
@@ -915,13 +919,13 @@ def worked_numbers_minus_p():
 
 
 vec_to_se3_wrong_order = must_fail("vec_to_se3 reads V as (v, omega)", "vec_to_se3", {
-    "slide examples": READ_AS_V_OMEGA, "random": READ_AS_V_OMEGA, "omega = 0 (a pure translation)": ORDER,
+    WORKED_EXAMPLES: READ_AS_V_OMEGA, "random": READ_AS_V_OMEGA, "omega = 0 (a pure translation)": ORDER,
     "v = 0 (a pure rotation)": ORDER, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})(
     from_sample(samples.VEC_TO_SE3_V_OMEGA, "vec_to_se3_wrong_order"))
 
 
 @must_fail("vec_to_se3 with [omega]^T", "vec_to_se3", wrong_on_floats(
-    "[omega]^T = -[omega]", "v = 0 (a pure rotation)"))
+    "[omega]^T = -[omega]", "v = 0 (a pure rotation)", examples=WORKED_EXAMPLES))
 def vec_to_se3_transposed_omega(V):
     S = slides.vec_to_se3(V)
     S[:3, :3] = S[:3, :3].T
@@ -929,7 +933,7 @@ def vec_to_se3_transposed_omega(V):
 
 
 @must_fail("vec_to_se3 with the bottom row of a transform", "vec_to_se3", {
-    "slide examples": "[V] is in se(3), not SE(3)", "random": "[V] is in se(3), not SE(3)",
+    WORKED_EXAMPLES: "[V] is in se(3), not SE(3)", "random": "[V] is in se(3), not SE(3)",
     "omega = 0 (a pure translation)": "[V] is in se(3), not SE(3)", "v = 0 (a pure rotation)": "[V] is in se(3)",
     "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})
 def vec_to_se3_bottom_one(V):
@@ -940,14 +944,14 @@ def vec_to_se3_bottom_one(V):
 
 
 @must_fail("se3_to_vec returns (v, omega)", "se3_to_vec", wrong_on_floats(
-    ORDER, "omega = 0 (a pure translation)"))
+    ORDER, "omega = 0 (a pure translation)", examples=WORKED_EXAMPLES))
 def se3_to_vec_wrong_order(S):
     V = slides.se3_to_vec(S)
     return np.concatenate([V[3:], V[:3]])
 
 
 @must_fail("se3_to_vec reads above the diagonal", "se3_to_vec", wrong_on_floats(
-    "your omega is -omega"))
+    "your omega is -omega", examples=WORKED_EXAMPLES))
 def se3_to_vec_above_diagonal(S):
     """omega read from the entries above the diagonal: (S_23, S_31, S_12) = -omega."""
     S = np.asarray(S, dtype=float)
@@ -956,12 +960,12 @@ def se3_to_vec_above_diagonal(S):
 
 adjoint_R_p = must_fail("adjoint with R [p]", "adjoint", wrong_on_floats(
     # (not "R = I": there R [p] = [p] R, and not p = 0)
-    "your lower-left block is R [p]"))(
+    "your lower-left block is R [p]", examples=WORKED_EXAMPLES))(
     from_sample(samples.ADJOINT_R_P, "adjoint_R_p"))
 
 
 @must_fail("adjoint with ([p] R)^T", "adjoint", wrong_on_floats(
-    "([p] R)^T", "R = I (a pure translation)"))
+    "([p] R)^T", "R = I (a pure translation)", examples=WORKED_EXAMPLES))
 def adjoint_pR_transposed(T):
     """([p] R)^T in the lower-left block."""
     R, p = slides.trans_to_rp(T)
@@ -971,7 +975,7 @@ def adjoint_pR_transposed(T):
 
 
 @must_fail("adjoint of twists written (v, omega)", "adjoint", wrong_on_floats(
-    "in the top-right block", "R = I (a pure translation)"))
+    "in the top-right block", "R = I (a pure translation)", examples=WORKED_EXAMPLES))
 def adjoint_v_omega(T):
     """The adjoint of twists written (v, omega): [p] R in the top-right block."""
     R, p = slides.trans_to_rp(T)
@@ -981,12 +985,12 @@ def adjoint_v_omega(T):
 
 
 adjoint_R_transposed = must_fail("adjoint with R^T", "adjoint", wrong_on_floats(
-    "your diagonal blocks are R^T", "p = 0 (a pure rotation)"))(
+    "your diagonal blocks are R^T", "p = 0 (a pure rotation)", examples=WORKED_EXAMPLES))(
     from_sample(samples.ADJOINT_R_TRANSPOSED, "adjoint_R_transposed"))
 
 
 @must_fail("adjoint of T^-1", "adjoint", {
-    "slide examples": "this is Ad_(T^-1)", "random": "this is Ad_(T^-1)", "p = 0 (a pure rotation)": "Ad_(T^-1)",
+    WORKED_EXAMPLES: "this is Ad_(T^-1)", "random": "this is Ad_(T^-1)", "p = 0 (a pure rotation)": "Ad_(T^-1)",
     "R = I (a pure translation)": "this is Ad_(T^-1)", "integer input": NOT_INTEGERS,
     "lists and tuples": NOT_LISTS})
 def adjoint_of_the_inverse(T):
@@ -994,14 +998,15 @@ def adjoint_of_the_inverse(T):
 
 
 twist_in_space_inverse = must_fail("twist_in_space with Ad_(T_sb^-1)", "twist_in_space", {
-    "slide examples": "this is Ad_(T_sb^-1) V_b", "random": "this is Ad_(T_sb^-1) V_b",
+    WORKED_EXAMPLES: "this is Ad_(T_sb^-1) V_b", "random": "this is Ad_(T_sb^-1) V_b",
     "v_b = 0 (a pure rotation)": "this is Ad_(T_sb^-1) V_b", "R_sb = I (a pure translation)": "Ad_(T_sb^-1) V_b",
     "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})(
     from_sample(samples.TWIST_IN_SPACE_INVERSE, "twist_in_space_inverse"))
 
 
 @must_fail("twist_in_space reads V_b as (v, omega)", "twist_in_space", wrong_on_floats(
-    "you read V_b as (v, omega)", "T_sb = I", "v_b = 0 (a pure rotation)", "R_sb = I (a pure translation)"))
+    "you read V_b as (v, omega)", "T_sb = I", "v_b = 0 (a pure rotation)", "R_sb = I (a pure translation)",
+    examples=WORKED_EXAMPLES))
 def twist_in_space_wrong_order(T_sb, V_b):
     """V_b read as (v, omega)."""
     V_b = np.asarray(V_b, dtype=float)
@@ -1009,7 +1014,8 @@ def twist_in_space_wrong_order(T_sb, V_b):
 
 
 @must_fail("twist_in_space without p x omega", "twist_in_space", {
-    **wrong_on_floats("is missing", "v_b = 0 (a pure rotation)", "R_sb = I (a pure translation)"),
+    **wrong_on_floats("is missing", "v_b = 0 (a pure rotation)", "R_sb = I (a pure translation)",
+                      examples=WORKED_EXAMPLES),
     "random": "the term [p] R omega_b = p x (R omega_b) is missing"})
 def twist_in_space_no_p(T_sb, V_b):
     """omega_s = R omega_b and v_s = R v_b: the p x omega_s term left out."""
@@ -1022,12 +1028,12 @@ def twist_in_space_no_p(T_sb, V_b):
 
 
 screw_to_axis_cross_sign = must_fail("screw_to_axis with s_hat x q", "screw_to_axis", wrong_on_floats(
-    "the sign of the cross product", "h = 0 (a pure rotation)"))(
+    "the sign of the cross product", "h = 0 (a pure rotation)", examples=WORKED_EXAMPLES))(
     from_sample(samples.SCREW_CROSS_SIGN, "screw_to_axis_cross_sign"))
 
 
 @must_fail("screw_to_axis without the pitch", "screw_to_axis", wrong_on_floats(
-    "the pitch term h s_hat is missing"))
+    "the pitch term h s_hat is missing", examples=WORKED_EXAMPLES))
 def screw_to_axis_no_pitch(q, s_hat, h):
     q, s_hat = np.asarray(q, dtype=float), np.asarray(s_hat, dtype=float)
     if h == math.inf:
@@ -1056,19 +1062,20 @@ def _exp6_with(S, G_of):
 
 
 exp6_G_minus_sign = must_fail("exp6 with a wrong sign in G", "exp6", wrong_on_floats(
-    G_SIGN, "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta"))(
+    G_SIGN, "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta", examples=WORKED_EXAMPLES))(
     from_sample(samples.EXP6_G_SIGN, "exp6_G_minus_sign"))
 
 
 @must_fail("exp6 without G", "exp6", wrong_on_floats(
-    "your translation is v theta", "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta"))
+    "your translation is v theta", "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta",
+    examples=WORKED_EXAMPLES))
 def exp6_translation_without_G(S):
     """The translation v theta, the last column as it is."""
     return _exp6_with(S, lambda K, t, v: v * t)
 
 
 @must_fail("exp6 with G applied to v theta", "exp6", {
-    "slide examples": "G(theta) (v theta)", "random": "G(theta) (v theta)", "h = 0 (a pure rotation)": "(v theta)",
+    WORKED_EXAMPLES: "G(theta) (v theta)", "random": "G(theta) (v theta)", "h = 0 (a pure rotation)": "(v theta)",
     "theta = pi": "G(theta) (v theta)", "theta > pi": "G(theta) (v theta)", "integer input": NOT_INTEGERS,
     "lists and tuples": NOT_LISTS, "tiny theta": "G(theta) (v theta)"})
 def exp6_not_divided(S):
@@ -1149,7 +1156,7 @@ def log6_on_a_snapping_log3(T):
 
 @must_fail("log6 with v theta = p", "log6", {
     **wrong_on_floats(P_ONLY, "theta = pi about x, y, z", "theta = pi about other axes", "theta near pi",
-                      "theta just below pi"),
+                      "theta just below pi", examples=WORKED_EXAMPLES),
     "tiny theta": "If a test like theta < eps chose the pure-translation branch"})
 def log6_translation_p(T):
     """v theta = p: the pure translation's answer for every T."""
@@ -1161,7 +1168,7 @@ def log6_translation_p(T):
 
 @must_fail("log6 returns v, not v theta", "log6", wrong_on_floats(
     "not v theta", "theta = pi about x, y, z", "theta = pi about other axes", "theta near pi",
-    "tiny theta", "theta just below pi"))
+    "tiny theta", "theta just below pi", examples=WORKED_EXAMPLES))
 def log6_not_times_theta(T):
     """The last column v = G^-1(theta) p, not v theta."""
     S = slides.log6(T)
@@ -1172,7 +1179,7 @@ def log6_not_times_theta(T):
 
 
 @must_fail("log6 with + [omega] / 2", "log6", {
-    "slide examples": "the sign of the [omega_hat] / 2 term", "random": "the sign of the [omega_hat] / 2 term",
+    WORKED_EXAMPLES: "the sign of the [omega_hat] / 2 term", "random": "the sign of the [omega_hat] / 2 term",
     "theta = pi about x, y, z": "[omega_hat] / 2", "theta = pi about other axes": "[omega_hat] / 2",
     "theta near pi": "[omega_hat] / 2", "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS,
     "tiny theta": "[omega_hat] / 2", "theta just below pi": "[omega_hat] / 2"})

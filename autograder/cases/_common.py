@@ -1,7 +1,9 @@
-"""Groups every function has: slide examples and random, integer input, lists and tuples, input not modified.
+"""Groups every function has: its examples and random, integer input, lists and tuples, input not modified.
 
 :func:`slide_and_random` makes the first two from the function's own cases,
-judge and hint.  Each of the other three takes a few example inputs (as float
+judge and hint: the first is named :data:`SLIDE_EXAMPLES` in the first
+assignment, whose numbers are the slides', and :data:`WORKED_EXAMPLES` in the
+second, whose numbers are the book's and the notebooks' (it has no slides).  Each of the other three takes a few example inputs (as float
 arrays) -- and, for integer input and lists and tuples, the function's own
 judge -- and makes the group from them, so that a mistake in one of these
 respects loses the points of that group only.
@@ -23,16 +25,23 @@ from ..judging import distance, same_form
 from ..model import Case, Diagnose, Group, Judge, Judged, Verdict
 
 
+#: The first group of a first-assignment function: the slides' numbers.
+SLIDE_EXAMPLES = "slide examples"
+#: The first group of a second-assignment function: the book's and the notebooks' worked numbers.
+WORKED_EXAMPLES = "worked examples"
+
+
 def slide_and_random(examples: Callable[[], Sequence[Case]],
                      random: Callable[[np.random.Generator], Sequence[Case]],
-                     judge: Judge, hint: str, diagnose: Diagnose | None = None) -> tuple[Group, Group]:
-    """The two groups a function's spec opens with: the slides' numbers, then random inputs.
+                     judge: Judge, hint: str, diagnose: Diagnose | None = None,
+                     name: str = SLIDE_EXAMPLES) -> tuple[Group, Group]:
+    """The two groups a function's spec opens with: the worked numbers (group ``name``), then random inputs.
 
     Both are judged alike and share the hint (and the diagnosis, if any): the
-    random group asks what the slide examples ask, on inputs no one chose.
+    random group asks what the examples ask, on inputs no one chose.
     """
     return (
-        Group("slide examples", lambda rng: examples(), judge, hint, kind="slide", diagnose=diagnose),
+        Group(name, lambda rng: examples(), judge, hint, kind="slide", diagnose=diagnose),
         Group("random", random, judge, hint, kind="random", diagnose=diagnose),
     )
 

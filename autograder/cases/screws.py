@@ -42,7 +42,7 @@ from rigidbody.examples import SLIDE
 from ..judging import (citing, distance, float_array, is_the_mistake, name_the_mistake, within, within_or_named,
                        within_relative)
 from ..model import PASS, Case, Group, Judged, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
+from ._common import WORKED_EXAMPLES, input_not_modified, integer_input, lists_and_tuples, slide_and_random
 from .logarithm import PROBE_AXIS, RANDOM_GAP, ROUNDING_PI_AXES, _pi_rotation, _random_rotations
 from .rotations import E_X, E_Y, E_Z, FIXED_AXES
 from .transforms import transform
@@ -164,7 +164,7 @@ SCREW_TO_AXIS = Spec(
     SECTION_SCREW,
     NOTEBOOK,
     (
-        *slide_and_random(_screw_slide, _screw_random, judge_screw_to_axis, SCREW_HINT),
+        *slide_and_random(_screw_slide, _screw_random, judge_screw_to_axis, SCREW_HINT, name=WORKED_EXAMPLES),
         Group("h = 0 (a pure rotation)",
               lambda rng: [_screw_case("q = (1, 2, 3), s_hat = x, h = 0", [1, 2, 3], [1, 0, 0], 0),
                            _screw_case("q = (0, -2, 0), s_hat = (1, 0, 1)/sqrt 2, h = 0", [0, -2, 0],
@@ -312,7 +312,7 @@ EXP6 = Spec(
     SECTION_EXP,
     NOTEBOOK,
     (
-        *slide_and_random(_exp_slide, _exp_random, judge_exp6, EXP_HINT),
+        *slide_and_random(_exp_slide, _exp_random, judge_exp6, EXP_HINT, name=WORKED_EXAMPLES),
         Group("omega = 0 (a pure translation)",
               lambda rng: [_exp_case("[S] theta with S = (0, 0, 0, 0, 0, 1), theta = 2", rb.vec_to_se3([0, 0, 0, 0, 0, 2])),
                            _exp_case("[S] theta = [V] of V = (0, 0, 0, 1, -2, 0.5)", rb.vec_to_se3([0, 0, 0, 1, -2, 0.5]))],
@@ -597,7 +597,7 @@ LOG6 = Spec(
     SECTION_LOG,
     NOTEBOOK,
     (
-        *slide_and_random(_log_slide, _log_random, judge_log6, LOG_HINT),
+        *slide_and_random(_log_slide, _log_random, judge_log6, LOG_HINT, name=WORKED_EXAMPLES),
         Group("R = I (a pure translation)", _log_translations, judge_log6,
               "R = I: theta = 0 and the motion is a pure translation, [S] theta = [[0, p], [0, 0]]"),
         Group("T = I", lambda rng: [_log_case("T = I", np.eye(4))], judge_log6, "log6(I) = 0, no motion"),

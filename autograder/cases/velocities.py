@@ -33,7 +33,7 @@ from rigidbody.examples import SLIDE
 
 from ..judging import citing, float_array, is_the_mistake, within_or_named
 from ..model import PASS, Case, Group, Spec, Verdict
-from ._common import input_not_modified, integer_input, lists_and_tuples, slide_and_random
+from ._common import WORKED_EXAMPLES, input_not_modified, integer_input, lists_and_tuples, slide_and_random
 
 RANDOM = 200
 NOTEBOOK = "05_velocities_and_twists"
@@ -90,7 +90,7 @@ def _T_bc() -> np.ndarray:
 CAR_T_SB = np.array([[-1.0, 0, 0, 4], [0, 1, 0, 0.4], [0, 0, -1, 0], [0, 0, 0, 1]])
 CAR_V_S = np.array([0.0, 0, 2, -2, -4, 0])
 CAR_V_B = np.array([0.0, 0, -2, 2.8, 4, 0])
-#: The twists of the slide examples of vec_to_se3 and se3_to_vec: (the label of V, the label of [V], V).
+#: The twists of the worked examples of vec_to_se3 and se3_to_vec: (the label of V, the label of [V], V).
 SLIDE_TWISTS = (
     ("V = (1, 2, 3, 4, 5, 6)", "[V] of V = (1, 2, 3, 4, 5, 6)", [1, 2, 3, 4, 5, 6]),
     ("V_s of the car (Lynch & Park 3.3.2): (0, 0, 2, -2, -4, 0)", "[V_s] of the car (Lynch & Park 3.3.2)", CAR_V_S),
@@ -166,7 +166,7 @@ VEC_TO_SE3 = Spec(
     SECTION_TWISTS,
     NOTEBOOK,
     (
-        *slide_and_random(_vec_slide, _vec_random, judge_vec_to_se3, VEC_HINT),
+        *slide_and_random(_vec_slide, _vec_random, judge_vec_to_se3, VEC_HINT, name=WORKED_EXAMPLES),
         Group("omega = 0 (a pure translation)",
               lambda rng: [_V_case("V = (0, 0, 0, 1, 2, 3)", [0, 0, 0, 1, 2, 3]),
                            _V_case("V = (0, 0, 0, 0, 0, 1)", [0, 0, 0, 0, 0, 1])],
@@ -217,7 +217,7 @@ SE3_TO_VEC = Spec(
     SECTION_TWISTS,
     NOTEBOOK,
     (
-        *slide_and_random(_se3_slide, _se3_random, judge_se3_to_vec, SE3_HINT),
+        *slide_and_random(_se3_slide, _se3_random, judge_se3_to_vec, SE3_HINT, name=WORKED_EXAMPLES),
         Group("omega = 0 (a pure translation)", lambda rng: [_S_case("[V] of V = (0, 0, 0, 1, 2, 3)", [0, 0, 0, 1, 2, 3])],
               judge_se3_to_vec, "omega = 0: the top-left block is zero, V = (0, 0, 0, v)"),
         integer_input(lambda: _se3_slide()[:2], judge_se3_to_vec, "S"),
@@ -297,7 +297,7 @@ ADJOINT = Spec(
     SECTION_ADJOINT,
     NOTEBOOK,
     (
-        *slide_and_random(_ad_slide, _ad_random, judge_adjoint, AD_HINT),
+        *slide_and_random(_ad_slide, _ad_random, judge_adjoint, AD_HINT, name=WORKED_EXAMPLES),
         Group("T = I", lambda rng: [_Ad_case("T = I", np.eye(4))], judge_adjoint, "Ad_I is the 6x6 identity"),
         Group("p = 0 (a pure rotation)",
               lambda rng: [_Ad_case("T = Rot(z, 90 deg)", rb.rp_to_trans(np.round(rb.rodrigues([0, 0, 1], math.pi / 2), 12) + 0.0, [0, 0, 0])),
@@ -379,7 +379,7 @@ TWIST_IN_SPACE = Spec(
     "Lynch & Park 3.3.2 (the body and the spatial twist, V_s = Ad_(T_sb) V_b)",
     NOTEBOOK,
     (
-        *slide_and_random(_tw_slide, _tw_random, judge_twist_in_space, TW_HINT),
+        *slide_and_random(_tw_slide, _tw_random, judge_twist_in_space, TW_HINT, name=WORKED_EXAMPLES),
         Group("T_sb = I", lambda rng: [_tw_case("T_sb = I, V_b = (1, 2, 3, 4, 5, 6)", np.eye(4), [1, 2, 3, 4, 5, 6])],
               judge_twist_in_space, "T_sb = I: {b} is {s}, so V_s = V_b"),
         Group("v_b = 0 (a pure rotation)",
