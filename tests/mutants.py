@@ -34,11 +34,12 @@ NOTEBOOK_NAMES = {"hat": "skew", "vee": "unskew", "so3_exp": "exp3", "transform"
                   "inverse": "trans_inv", "twist_matrix": "vec_to_se3"}
 
 
-def from_sample(mistake: samples.Mistake, name: str) -> Callable:
-    """The function of a sample student's exercise cell, as the mutant ``name``.
+def from_sample(mistake: samples.Mistake, name: str, description: str, groups: dict[str, str]) -> Callable:
+    """The function of a sample student's exercise cell, as the mutant ``name``, with its verdict.
 
     The cell runs on the careful student's functions, under the names the
     notebooks give them; :func:`cell_source` writes it back as it is.
+    ``description`` and ``groups`` are its verdict (:func:`must_fail`).
     """
     namespace = {**vars(slides), **{mine: getattr(slides, theirs) for mine, theirs in NOTEBOOK_NAMES.items()}}
     exec(compile(mistake.cell, f"<the cell of sample {mistake.student}>", "exec"), namespace)  # noqa: S102
@@ -46,7 +47,7 @@ def from_sample(mistake: samples.Mistake, name: str) -> Callable:
     function.sample = mistake
     function.__name__ = function.__qualname__ = name
     function.__module__ = __name__
-    return function
+    return must_fail(description, mistake.function, groups)(function)
 
 
 def must_fail(mistake: str, function: str, groups: dict[str, str]) -> Callable[[Callable], Callable]:
@@ -141,8 +142,8 @@ def wrong_on_floats(phrase: str, *groups: str, integers: bool = True, lists: boo
 # ------------------------------------------------------------------ notebook 1
 
 
-skew_transposed = must_fail("skew transposed", "skew", wrong_on_floats("[omega]^T"))(
-    from_sample(samples.SKEW_TRANSPOSED, "skew_transposed"))
+skew_transposed = from_sample(samples.SKEW_TRANSPOSED, "skew_transposed",
+    "skew transposed", wrong_on_floats("[omega]^T"))
 
 
 @must_fail("skew keeps integers", "skew", {
@@ -213,8 +214,8 @@ def exp3_unnormalised(W):
     return np.eye(3) + math.sin(theta) * K + (1 - math.cos(theta)) * K @ K
 
 
-exp3_divides_by_zero = must_fail("exp3 divides by zero at W = 0", "exp3", {"W = 0": "0/0 = nan"})(
-    from_sample(samples.EXP3_ZERO_DIVISION, "exp3_divides_by_zero"))
+exp3_divides_by_zero = from_sample(samples.EXP3_ZERO_DIVISION, "exp3_divides_by_zero",
+    "exp3 divides by zero at W = 0", {"W = 0": "0/0 = nan"})
 
 
 @must_fail("exp3 returns the zero matrix at W = 0", "exp3", {
@@ -428,13 +429,13 @@ def axis_angle_allclose_identity(R):
 # ------------------------------------------------------------------ notebook 2: log3
 
 
-log3_textbook_acos = must_fail("log3 textbook with acos", "log3", {
-    "tiny theta": SNAPPED_ZERO, "theta just below pi": ACOS_LOG3})(
-    from_sample(samples.LOG3_TEXTBOOK, "log3_textbook_acos"))
-log3_modern_robotics = must_fail("log3 as Modern Robotics' MatrixLog3", "log3", {
-    "theta = pi about other axes": BRANCH_SKIPPED, "tiny theta": TWO_CAUSES_OF_ZERO,
-    "theta just below pi": ACOS_LOG3})(
-    from_sample(samples.LOG3_MODERN_ROBOTICS, "log3_modern_robotics"))
+log3_textbook_acos = from_sample(samples.LOG3_TEXTBOOK, "log3_textbook_acos",
+    "log3 textbook with acos", {
+        "tiny theta": SNAPPED_ZERO, "theta just below pi": ACOS_LOG3})
+log3_modern_robotics = from_sample(samples.LOG3_MODERN_ROBOTICS, "log3_modern_robotics",
+    "log3 as Modern Robotics' MatrixLog3", {
+        "theta = pi about other axes": BRANCH_SKIPPED, "tiny theta": TWO_CAUSES_OF_ZERO,
+        "theta just below pi": ACOS_LOG3})
 
 
 @must_fail("log3 with an exact trace test", "log3", {
@@ -506,9 +507,9 @@ def log3_r33_formula_only(R):
     return slides.skew(omega_hat * theta)
 
 
-log3_isclose_snaps = must_fail("log3 snapping with np.isclose(tr R, -1)", "log3", {
-    "theta near pi": SNAPPED_PI, "theta just below pi": SNAPPED_PI})(
-    from_sample(samples.LOG3_ISCLOSE, "log3_isclose_snaps"))
+log3_isclose_snaps = from_sample(samples.LOG3_ISCLOSE, "log3_isclose_snaps",
+    "log3 snapping with np.isclose(tr R, -1)", {
+        "theta near pi": SNAPPED_PI, "theta just below pi": SNAPPED_PI})
 
 
 @must_fail("log3 with |tr R + 1| < 1e-6", "log3", {
@@ -643,12 +644,12 @@ def trans_to_rp_bottom_row(T):
     return T[:3, :3], T[3, :3]
 
 
-trans_inv_R_not_RT = must_fail("trans_inv uses R instead of R^T", "trans_inv", wrong_on_floats(
-    "with R^T where you used R", lists=False))(
-    from_sample(samples.TRANS_INV_R, "trans_inv_R_not_RT"))
-trans_inv_no_minus = must_fail("trans_inv without the minus sign", "trans_inv", wrong_on_floats(
-    "the minus sign is missing"))(
-    from_sample(samples.TRANS_INV_NO_MINUS, "trans_inv_no_minus"))
+trans_inv_R_not_RT = from_sample(samples.TRANS_INV_R, "trans_inv_R_not_RT",
+    "trans_inv uses R instead of R^T", wrong_on_floats(
+        "with R^T where you used R", lists=False))
+trans_inv_no_minus = from_sample(samples.TRANS_INV_NO_MINUS, "trans_inv_no_minus",
+    "trans_inv without the minus sign", wrong_on_floats(
+        "the minus sign is missing"))
 
 
 @must_fail("trans_inv with -p", "trans_inv", {
@@ -717,27 +718,29 @@ def to_homogeneous_appends_zero(x):
     return np.append(np.asarray(x, dtype=float), 0.0)
 
 
-from_homogeneous_no_division = must_fail("from_homogeneous does not divide by w", "from_homogeneous", {
-    "w != 1 (up to scale)": "divide them by w"})(
-    from_sample(samples.FROM_H_NO_DIVISION, "from_homogeneous_no_division"))
+from_homogeneous_no_division = from_sample(samples.FROM_H_NO_DIVISION, "from_homogeneous_no_division",
+    "from_homogeneous does not divide by w", {
+        "w != 1 (up to scale)": "divide them by w"})
+
+
+def _from_homogeneous_with(xh, euclidean):
+    """``euclidean(x, w)`` of ``xh = (x, w)``, after the careful student's check for w = 0."""
+    xh = np.asarray(xh, dtype=float)
+    if xh[-1] == 0:
+        raise ValueError("w = 0")
+    return euclidean(xh[:-1], xh[-1])
 
 
 @must_fail("from_homogeneous divides by |w|", "from_homogeneous", {
     "w != 1 (up to scale)": "divides by |w|"})
 def from_homogeneous_abs_w(xh):
-    xh = np.asarray(xh, dtype=float)
-    if xh[-1] == 0:
-        raise ValueError("w = 0")
-    return xh[:-1] / abs(xh[-1])
+    return _from_homogeneous_with(xh, lambda x, w: x / abs(w))
 
 
 @must_fail("from_homogeneous multiplies by w", "from_homogeneous", {
     "w != 1 (up to scale)": "your result multiplies by w"})
 def from_homogeneous_multiplies(xh):
-    xh = np.asarray(xh, dtype=float)
-    if xh[-1] == 0:
-        raise ValueError("w = 0")
-    return xh[:-1] * xh[-1]
+    return _from_homogeneous_with(xh, lambda x, w: x * w)
 
 
 @must_fail("from_homogeneous returns a value at w = 0", "from_homogeneous", {
@@ -834,9 +837,9 @@ def transform_point_rotates_p(T, x):
 # ------------------------------------------------------------------ notebook 4
 
 
-displace_fixed_swapped = must_fail("displace_fixed and displace_body swapped (fixed)", "displace_fixed",
-                                   wrong_on_floats("T multiplies from the left", "pure rotation and pure translation"))(
-    from_sample(samples.DISPLACE_SWAPPED, "displace_fixed_swapped"))
+displace_fixed_swapped = from_sample(samples.DISPLACE_SWAPPED, "displace_fixed_swapped",
+    "displace_fixed and displace_body swapped (fixed)", wrong_on_floats(
+        "T multiplies from the left", "pure rotation and pure translation"))
 
 
 @must_fail("displace_fixed and displace_body swapped (body)", "displace_body", wrong_on_floats(
@@ -863,6 +866,14 @@ def _worked(R_z):
     T = slides.rp_to_trans(np.eye(3), [0, 2, 0]) @ slides.rp_to_trans(R_z, [0, 0, 0])
     T_bc = slides.trans_inv(T_sb) @ T_sc
     return {"T_bc": T_bc, "T_cb": slides.trans_inv(T_bc), "T_sb_fixed": T @ T_sb, "T_sb_body": T_sb @ T}
+
+
+def _worked_with(**replaced):
+    """The right worked numbers of notebook 4 but ``replaced``: name -> its wrong value, of (T_sb, T_sc)."""
+    values = _worked(slides.rodrigues([0, 0, 1], math.pi / 2))
+    T_sb, T_sc = _slide_frames()
+    values.update({name: wrong(T_sb, T_sc) for name, wrong in replaced.items()})
+    return values
 
 
 @must_fail("worked numbers in degrees", "worked_numbers", {
@@ -892,19 +903,13 @@ def worked_numbers_rotate_translation():
 @must_fail("worked numbers with T_bc = T_sc^-1 T_sb", "worked_numbers", {
     "T_bc": "this is T_cb = T_sc^-1 T_sb"})
 def worked_numbers_unchained():
-    values = _worked(slides.rodrigues([0, 0, 1], math.pi / 2))
-    T_sb, T_sc = _slide_frames()
-    values["T_bc"] = slides.trans_inv(T_sc) @ T_sb  # that is T_cb
-    return values
+    return _worked_with(T_bc=lambda T_sb, T_sc: slides.trans_inv(T_sc) @ T_sb)  # that is T_cb
 
 
 @must_fail("worked numbers with T_bc = T_sc T_sb^-1", "worked_numbers", {
     "T_bc": "whose subscripts do not chain"})
 def worked_numbers_wrong_order():
-    values = _worked(slides.rodrigues([0, 0, 1], math.pi / 2))
-    T_sb, T_sc = _slide_frames()
-    values["T_bc"] = T_sc @ slides.trans_inv(T_sb)  # the factors in the wrong order
-    return values
+    return _worked_with(T_bc=lambda T_sb, T_sc: T_sc @ slides.trans_inv(T_sb))  # the factors in the wrong order
 
 
 @must_fail("worked numbers with -p_bc", "worked_numbers", {"T_cb": "your position is -p_bc"})
@@ -918,10 +923,10 @@ def worked_numbers_minus_p():
 # ------------------------------------------------------------------ notebook 5: twists and the adjoint
 
 
-vec_to_se3_wrong_order = must_fail("vec_to_se3 reads V as (v, omega)", "vec_to_se3", {
-    WORKED_EXAMPLES: READ_AS_V_OMEGA, "random": READ_AS_V_OMEGA, "omega = 0 (a pure translation)": ORDER,
-    "v = 0 (a pure rotation)": ORDER, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})(
-    from_sample(samples.VEC_TO_SE3_V_OMEGA, "vec_to_se3_wrong_order"))
+vec_to_se3_wrong_order = from_sample(samples.VEC_TO_SE3_V_OMEGA, "vec_to_se3_wrong_order",
+    "vec_to_se3 reads V as (v, omega)", {
+        WORKED_EXAMPLES: READ_AS_V_OMEGA, "random": READ_AS_V_OMEGA, "omega = 0 (a pure translation)": ORDER,
+        "v = 0 (a pure rotation)": ORDER, "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})
 
 
 @must_fail("vec_to_se3 with [omega]^T", "vec_to_se3", wrong_on_floats(
@@ -958,10 +963,10 @@ def se3_to_vec_above_diagonal(S):
     return np.array([S[1, 2], S[2, 0], S[0, 1], S[0, 3], S[1, 3], S[2, 3]])
 
 
-adjoint_R_p = must_fail("adjoint with R [p]", "adjoint", wrong_on_floats(
-    # (not "R = I": there R [p] = [p] R, and not p = 0)
-    "your lower-left block is R [p]", examples=WORKED_EXAMPLES))(
-    from_sample(samples.ADJOINT_R_P, "adjoint_R_p"))
+adjoint_R_p = from_sample(samples.ADJOINT_R_P, "adjoint_R_p",
+    "adjoint with R [p]", wrong_on_floats(
+        # (not "R = I": there R [p] = [p] R, and not p = 0)
+        "your lower-left block is R [p]", examples=WORKED_EXAMPLES))
 
 
 @must_fail("adjoint with ([p] R)^T", "adjoint", wrong_on_floats(
@@ -984,9 +989,9 @@ def adjoint_v_omega(T):
     return Ad
 
 
-adjoint_R_transposed = must_fail("adjoint with R^T", "adjoint", wrong_on_floats(
-    "your diagonal blocks are R^T", "p = 0 (a pure rotation)", examples=WORKED_EXAMPLES))(
-    from_sample(samples.ADJOINT_R_TRANSPOSED, "adjoint_R_transposed"))
+adjoint_R_transposed = from_sample(samples.ADJOINT_R_TRANSPOSED, "adjoint_R_transposed",
+    "adjoint with R^T", wrong_on_floats(
+        "your diagonal blocks are R^T", "p = 0 (a pure rotation)", examples=WORKED_EXAMPLES))
 
 
 @must_fail("adjoint of T^-1", "adjoint", {
@@ -997,11 +1002,11 @@ def adjoint_of_the_inverse(T):
     return slides.adjoint(slides.trans_inv(T))
 
 
-twist_in_space_inverse = must_fail("twist_in_space with Ad_(T_sb^-1)", "twist_in_space", {
-    WORKED_EXAMPLES: "this is Ad_(T_sb^-1) V_b", "random": "this is Ad_(T_sb^-1) V_b",
-    "v_b = 0 (a pure rotation)": "this is Ad_(T_sb^-1) V_b", "R_sb = I (a pure translation)": "Ad_(T_sb^-1) V_b",
-    "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})(
-    from_sample(samples.TWIST_IN_SPACE_INVERSE, "twist_in_space_inverse"))
+twist_in_space_inverse = from_sample(samples.TWIST_IN_SPACE_INVERSE, "twist_in_space_inverse",
+    "twist_in_space with Ad_(T_sb^-1)", {
+        WORKED_EXAMPLES: "this is Ad_(T_sb^-1) V_b", "random": "this is Ad_(T_sb^-1) V_b",
+        "v_b = 0 (a pure rotation)": "this is Ad_(T_sb^-1) V_b", "R_sb = I (a pure translation)": "Ad_(T_sb^-1) V_b",
+        "integer input": NOT_INTEGERS, "lists and tuples": NOT_LISTS})
 
 
 @must_fail("twist_in_space reads V_b as (v, omega)", "twist_in_space", wrong_on_floats(
@@ -1027,9 +1032,9 @@ def twist_in_space_no_p(T_sb, V_b):
 # ------------------------------------------------------------------ notebook 6: screws, exp6, log6
 
 
-screw_to_axis_cross_sign = must_fail("screw_to_axis with s_hat x q", "screw_to_axis", wrong_on_floats(
-    "the sign of the cross product", "h = 0 (a pure rotation)", examples=WORKED_EXAMPLES))(
-    from_sample(samples.SCREW_CROSS_SIGN, "screw_to_axis_cross_sign"))
+screw_to_axis_cross_sign = from_sample(samples.SCREW_CROSS_SIGN, "screw_to_axis_cross_sign",
+    "screw_to_axis with s_hat x q", wrong_on_floats(
+        "the sign of the cross product", "h = 0 (a pure rotation)", examples=WORKED_EXAMPLES))
 
 
 @must_fail("screw_to_axis without the pitch", "screw_to_axis", wrong_on_floats(
@@ -1061,9 +1066,9 @@ def _exp6_with(S, G_of):
     return slides.rp_to_trans(slides.exp3(W), G_of(K, theta, v))
 
 
-exp6_G_minus_sign = must_fail("exp6 with a wrong sign in G", "exp6", wrong_on_floats(
-    G_SIGN, "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta", examples=WORKED_EXAMPLES))(
-    from_sample(samples.EXP6_G_SIGN, "exp6_G_minus_sign"))
+exp6_G_minus_sign = from_sample(samples.EXP6_G_SIGN, "exp6_G_minus_sign",
+    "exp6 with a wrong sign in G", wrong_on_floats(
+        G_SIGN, "h = 0 (a pure rotation)", "theta = pi", "theta > pi", "tiny theta", examples=WORKED_EXAMPLES))
 
 
 @must_fail("exp6 without G", "exp6", wrong_on_floats(
@@ -1136,14 +1141,14 @@ def log6_by_subtraction_exact_branch(T):
     return _log6_with(T, lambda t: 1 / t - 0.5 / math.tan(t / 2), identity=lambda t: t == 0.0)
 
 
-log6_threshold = must_fail("log6 with a threshold (NearZero)", "log6", {"tiny theta": SNAPPED_TRANSLATION})(
-    from_sample(samples.LOG6_THRESHOLD, "log6_threshold"))
+log6_threshold = from_sample(samples.LOG6_THRESHOLD, "log6_threshold",
+    "log6 with a threshold (NearZero)", {"tiny theta": SNAPPED_TRANSLATION})
 
 
-log6_modern_robotics = must_fail("log6 as Modern Robotics' MatrixLog6", "log6", {
-    "theta = pi about other axes": LOG3_PI_SKIPPED, "tiny theta": SNAPPED_TRANSLATION,
-    "theta just below pi": LOG3_DIGITS})(
-    from_sample(samples.LOG6_MODERN_ROBOTICS, "log6_modern_robotics"))
+log6_modern_robotics = from_sample(samples.LOG6_MODERN_ROBOTICS, "log6_modern_robotics",
+    "log6 as Modern Robotics' MatrixLog6", {
+        "theta = pi about other axes": LOG3_PI_SKIPPED, "tiny theta": SNAPPED_TRANSLATION,
+        "theta just below pi": LOG3_DIGITS})
 
 
 @must_fail("log6 on a log3 snapping with np.isclose", "log6", {
