@@ -58,7 +58,7 @@ def _rubric(args: argparse.Namespace) -> int:
     for assignment in ASSIGNMENTS:
         print(f"\n== {assignment}: {rubric.assignment_total(assignment):g} points")
         for spec in specs_of(assignment).values():
-            print(f"\n{spec.signature}  ({rubric.function_points(spec.name):g} points; slide '{spec.slide}')")
+            print(f"\n{spec.signature}  ({rubric.function_points(spec.name):g} points; {spec.slide})")
             for group in spec.groups:
                 weight = rubric.weight(spec.name, group.name)
                 flags = " hidden" if group.hidden else ""
