@@ -3,10 +3,12 @@
 :func:`slide_and_random` makes the first two from the function's own cases,
 judge and hint: the first is named :data:`SLIDE_EXAMPLES` in the first
 assignment, whose numbers are the slides', and :data:`WORKED_EXAMPLES` in the
-second, whose numbers are the book's and the notebooks' (it has no slides).  Each of the other three takes a few example inputs (as float
-arrays) -- and, for integer input and lists and tuples, the function's own
-judge -- and makes the group from them, so that a mistake in one of these
-respects loses the points of that group only.
+second, whose numbers are the book's and the notebooks' (it has no slides).
+
+Each of the other three takes a few example inputs (as float arrays) -- and,
+for integer input and lists and tuples, the function's own judge -- and makes
+the group from them, so that a mistake in one of these respects loses the
+points of that group only.
 
 The integer and the lists groups carry each input's float twin as a *probe*
 (run, not scored, not shown): their diagnosis compares the two.  A function
