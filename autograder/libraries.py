@@ -113,11 +113,15 @@ def _module_paths(module: str) -> tuple[str, ...]:
         spec = importlib.util.find_spec(top)
     except (ImportError, ValueError):
         return ()
-    if spec is None or not spec.submodule_search_locations:
-        return (spec.origin,) if spec is not None and spec.origin and not rest else ()
+    if spec is None:
+        return ()
+    if not spec.submodule_search_locations:  # a single-file module
+        if rest or not spec.has_location:  # (a built-in or frozen module has no file)
+            return ()
+        return tuple(dict.fromkeys((spec.origin, os.path.realpath(spec.origin))))
+    location = list(spec.submodule_search_locations)[0]
     found = []
-    for root in dict.fromkeys((list(spec.submodule_search_locations)[0],
-                               os.path.realpath(list(spec.submodule_search_locations)[0]))):
+    for root in dict.fromkeys((location, os.path.realpath(location))):
         path = os.path.join(root, *rest.split(".")) if rest else root
         if os.path.isdir(path):
             found.append(path + os.sep)
