@@ -109,7 +109,6 @@ LOG3_PI_SKIPPED = "has a theta = pi branch that works: it gives the right log fo
 RIGHT_STEP = "and that step is right: what is wrong is"
 
 
-
 def wrong_on_floats(phrase: str, *groups: str, integers: bool = True, lists: bool = True,
                     examples: str = SLIDE_EXAMPLES) -> dict[str, str]:
     """The expected failures of a mistake that every float input shows.
